@@ -1,0 +1,44 @@
+/* vrml: the command-line program.
+ *   vrml check FILE   parse and validate; exit 0 if valid, 1 if not
+ *   vrml print FILE   canonical VRML97 on stdout */
+#include "../core/parser.h"
+#include "../core/writer.h"
+#include "../nodes/catalog.h"
+
+#include <stdio.h>
+#include <string.h>
+
+static int usage(FILE *out)
+{
+    fputs("usage: vrml check FILE      parse and validate (exit 0 valid, 1 not)\n"
+          "       vrml print FILE      write the world as canonical VRML97\n", out);
+    return out == stdout ? 0 : 2;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc == 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0))
+        return usage(stdout);
+    if (argc != 3 || (strcmp(argv[1], "check") != 0 && strcmp(argv[1], "print") != 0))
+        return usage(stderr);
+    DiagList diags;
+    diag_init(&diags);
+    Registry reg;
+    registry_init(&reg);
+    if (!catalog_register(&reg, &diags)) {
+        diag_print(&diags, stderr);
+        fputs("vrml: cannot build the node catalogue\n", stderr);
+        return 2;
+    }
+    Scene *scene = vrml_parse_file(&reg, argv[2], &diags);
+    diag_print(&diags, stderr);
+    int rc = scene ? 0 : 1;
+    if (scene && strcmp(argv[1], "print") == 0 && !vrml_write(scene, stdout)) {
+        fputs("vrml: error writing the output\n", stderr);
+        rc = 1;
+    }
+    scene_free(scene);
+    registry_free(&reg);
+    diag_free(&diags);
+    return rc;
+}

@@ -1,0 +1,79 @@
+/* Diagnostics list. */
+#include "diag.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+void diag_init(DiagList *d)
+{
+    memset(d, 0, sizeof *d);
+    d->max_warnings = 100;
+}
+
+void diag_free(DiagList *d)
+{
+    for (size_t k = 0; k < d->count; k++) {
+        free(d->items[k].file);
+        free(d->items[k].message);
+    }
+    free(d->items);
+    diag_init(d);
+}
+
+static char *dup_or_null(const char *s)
+{
+    if (!s)
+        return NULL;
+    size_t n = strlen(s) + 1;
+    char *p = malloc(n);
+    if (p)
+        memcpy(p, s, n);
+    return p;
+}
+
+void diag_addv(DiagList *d, DiagSeverity sev, const char *file, int line,
+               int col, const char *fmt, va_list ap)
+{
+    if (sev == DIAG_ERROR)
+        d->errors++;
+    else if (++d->warnings > d->max_warnings)
+        return;
+    if (d->count == d->cap) {
+        size_t cap = d->cap ? d->cap * 2 : 8;
+        Diag *items = realloc(d->items, cap * sizeof *items);
+        if (!items)
+            return; /* counted above, so the outcome is still right */
+        d->items = items;
+        d->cap = cap;
+    }
+    char buf[1024];
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    Diag *g = &d->items[d->count++];
+    g->severity = sev;
+    g->file = dup_or_null(file ? file : "-");
+    g->line = line;
+    g->col = col;
+    g->message = dup_or_null(buf);
+}
+
+void diag_add(DiagList *d, DiagSeverity sev, const char *file, int line,
+              int col, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    diag_addv(d, sev, file, line, col, fmt, ap);
+    va_end(ap);
+}
+
+void diag_print(const DiagList *d, FILE *out)
+{
+    for (size_t k = 0; k < d->count; k++) {
+        const Diag *g = &d->items[k];
+        fprintf(out, "%s:%d:%d: %s: %s\n", g->file ? g->file : "-", g->line,
+                g->col, g->severity == DIAG_ERROR ? "error" : "warning",
+                g->message ? g->message : "(out of memory)");
+    }
+    if (d->warnings > d->max_warnings)
+        fprintf(out, "(%zu more warnings not shown)\n",
+                d->warnings - d->max_warnings);
+}

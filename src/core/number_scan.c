@@ -1,0 +1,219 @@
+/* Exact float and double scanning.
+ *
+ * Fast path: up to 19 significant digits go into a 64-bit integer m; when
+ * m <= 2^53 and the decimal exponent e is within [-22, 22], m and 10^|e|
+ * are exact doubles, so one multiplication or division gives the correctly
+ * rounded double of the decimal value. For float results this double is
+ * rounded once more; that second rounding is wrong only when the double
+ * lands exactly on a midpoint between two floats (a midpoint is itself a
+ * double, and rounding is monotonic), so that case, and every case outside
+ * the fast path, falls back to strtof/strtod on a copy of the token. */
+#include "number_scan.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdbool.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const double pow10_exact[23] = {
+    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
+    1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
+};
+
+typedef struct {
+    size_t len;        /* bytes of the number */
+    bool negative;
+    uint64_t mantissa; /* first 19 significant digits */
+    bool truncated;    /* a nonzero digit beyond those was dropped */
+    long exp10;        /* value = mantissa * 10^exp10 (when not truncated) */
+} Decimal;
+
+/* Parses [+-](digits[.digits]|.digits)([eE][+-]digits). Returns false if
+ * p does not start with such a number. */
+static bool parse_decimal(const char *p, size_t n, Decimal *d)
+{
+    size_t i = 0;
+    int digits = 0, sig = 0;
+    long dropped = 0;
+    memset(d, 0, sizeof *d);
+    if (i < n && (p[i] == '+' || p[i] == '-'))
+        d->negative = p[i++] == '-';
+    while (i < n && p[i] >= '0' && p[i] <= '9') {
+        int c = p[i++] - '0';
+        digits++;
+        if (sig < 19) {
+            if (sig || c) {
+                d->mantissa = d->mantissa * 10 + (uint64_t)c;
+                sig++;
+            }
+        } else {
+            dropped++;
+            d->truncated |= c != 0;
+        }
+    }
+    if (i < n && p[i] == '.') {
+        i++;
+        while (i < n && p[i] >= '0' && p[i] <= '9') {
+            int c = p[i++] - '0';
+            digits++;
+            if (sig < 19) {
+                if (sig || c) {
+                    d->mantissa = d->mantissa * 10 + (uint64_t)c;
+                    sig++;
+                }
+                d->exp10--;
+            } else {
+                d->truncated |= c != 0;
+            }
+        }
+    }
+    if (digits == 0)
+        return false;
+    d->exp10 += dropped;
+    if (i < n && (p[i] == 'e' || p[i] == 'E')) {
+        size_t j = i + 1;
+        bool eneg = false;
+        long e = 0;
+        if (j < n && (p[j] == '+' || p[j] == '-'))
+            eneg = p[j++] == '-';
+        if (j < n && p[j] >= '0' && p[j] <= '9') {
+            while (j < n && p[j] >= '0' && p[j] <= '9') {
+                if (e < 100000)
+                    e = e * 10 + (p[j] - '0');
+                j++;
+            }
+            d->exp10 += eneg ? -e : e;
+            i = j;
+        }
+        /* "1e" without digits: the number ends before the 'e' and the
+         * caller sees a bad delimiter */
+    }
+    d->len = i;
+    return true;
+}
+
+static bool fast_double(const Decimal *d, double *out)
+{
+    if (d->mantissa == 0 && !d->truncated) {
+        *out = d->negative ? -0.0 : 0.0;
+        return true;
+    }
+    if (d->truncated || d->mantissa > (1ull << 53) || d->exp10 < -22 || d->exp10 > 22)
+        return false;
+    double m = (double)d->mantissa;
+    double v = d->exp10 >= 0 ? m * pow10_exact[d->exp10] : m / pow10_exact[-d->exp10];
+    *out = d->negative ? -v : v;
+    return true;
+}
+
+static double slow_double(const char *p, size_t len, bool as_float, float *fout)
+{
+    char buf[512];
+    char *s = len < sizeof buf ? buf : malloc(len + 1);
+    if (!s)
+        return NAN;
+    memcpy(s, p, len);
+    s[len] = '\0';
+    double v;
+    if (as_float) {
+        *fout = strtof(s, NULL);
+        v = *fout;
+    } else {
+        v = strtod(s, NULL);
+    }
+    if (s != buf)
+        free(s);
+    return v;
+}
+
+size_t scan_double(const char *p, size_t n, double *out, NumStatus *st)
+{
+    Decimal d;
+    if (!parse_decimal(p, n, &d))
+        return 0;
+    *st = NUM_OK;
+    if (!fast_double(&d, out))
+        *out = slow_double(p, d.len, false, NULL);
+    if (isinf(*out))
+        *st = NUM_RANGE;
+    return d.len;
+}
+
+/* True when the double x sits exactly halfway between two normal floats. */
+static bool is_float_midpoint(double x)
+{
+    uint64_t bits;
+    memcpy(&bits, &x, sizeof bits);
+    return (bits & ((1ull << 29) - 1)) == (1ull << 28);
+}
+
+size_t scan_float(const char *p, size_t n, float *out, NumStatus *st)
+{
+    Decimal d;
+    if (!parse_decimal(p, n, &d))
+        return 0;
+    *st = NUM_OK;
+    double v;
+    double a;
+    if (fast_double(&d, &v) && ((a = fabs(v)) == 0.0 ||
+        (a >= FLT_MIN && a <= FLT_MAX && !is_float_midpoint(v)))) {
+        *out = (float)v;
+    } else {
+        slow_double(p, d.len, true, out);
+    }
+    if (isinf(*out))
+        *st = NUM_RANGE;
+    return d.len;
+}
+
+static int hex_digit(char c)
+{
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return -1;
+}
+
+size_t scan_int32(const char *p, size_t n, int32_t *out, NumStatus *st)
+{
+    size_t i = 0;
+    bool neg = false;
+    *st = NUM_OK;
+    if (i < n && (p[i] == '+' || p[i] == '-'))
+        neg = p[i++] == '-';
+    if (i + 2 < n + 1 && i + 1 < n && p[i] == '0' && (p[i + 1] == 'x' || p[i + 1] == 'X') &&
+        i + 2 < n && hex_digit(p[i + 2]) >= 0) {
+        uint64_t v = 0;
+        i += 2;
+        while (i < n && hex_digit(p[i]) >= 0) {
+            v = v * 16 + (uint64_t)hex_digit(p[i++]);
+            if (v > 0xffffffffull) {
+                *st = NUM_RANGE;
+                v = 0xffffffffull;
+            }
+        }
+        uint32_t u = (uint32_t)v;
+        if (neg)
+            u = 0u - u;
+        memcpy(out, &u, sizeof u);
+        return i;
+    }
+    size_t start = i;
+    uint64_t v = 0;
+    while (i < n && p[i] >= '0' && p[i] <= '9') {
+        v = v * 10 + (uint64_t)(p[i++] - '0');
+        if (v > 0x80000000ull) {
+            *st = NUM_RANGE;
+            v = 0x80000000ull;
+        }
+    }
+    if (i == start)
+        return 0;
+    if (!neg && v > 0x7fffffffull) {
+        *st = NUM_RANGE;
+        v = 0x7fffffffull;
+    }
+    *out = neg ? (int32_t)(0 - (int64_t)v) : (int32_t)v;
+    return i;
+}

@@ -1,0 +1,26 @@
+/* The VRML97 parser (spec Annex A, 4.6-4.9): statements, nodes, field
+ * values, DEF/USE, ROUTE, PROTO/EXTERNPROTO with IS, Script interfaces.
+ * PROTO instances are expanded as they are read (proto.h). */
+#ifndef VRML_PARSER_H
+#define VRML_PARSER_H
+
+#include "diag.h"
+#include "scene.h"
+
+/* Bounds for bad input (each is an error with a diagnostic). */
+#define PARSE_MAX_NESTING 200        /* nodes, values and PROTOs inside each other */
+#define PARSE_MAX_FILE_DEPTH 16      /* EXTERNPROTO files loading others */
+#define PARSE_MAX_INPUT (1LL << 31)  /* bytes of (decompressed) input */
+
+/* Parses a world. Returns the scene, or NULL when there were errors; the
+ * diagnostics (errors and warnings) go to diags either way. */
+Scene *vrml_parse_file(const Registry *reg, const char *path, DiagList *diags);
+Scene *vrml_parse_memory(const Registry *reg, const char *name,
+                         const char *data, size_t size, DiagList *diags);
+
+/* Parses one field value written as VRML text (used for the catalogue's
+ * default values). Node values other than NULL are not accepted. */
+bool vrml_parse_value_text(const char *text, ValueType type, Value *out,
+                           DiagList *diags);
+
+#endif

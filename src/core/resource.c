@@ -1,0 +1,122 @@
+/* Sources of world bytes. zlib's gzread reads plain files transparently
+ * and decompresses gzip ones, deciding by the magic bytes. */
+#include "resource.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <zlib.h>
+
+struct Source {
+    gzFile gz;          /* file sources */
+    const char *data;   /* memory sources */
+    size_t size, pos;
+};
+
+Source *source_open_file(const char *path, char *err, size_t errn)
+{
+    Source *s = calloc(1, sizeof *s);
+    if (!s) {
+        snprintf(err, errn, "out of memory");
+        return NULL;
+    }
+    errno = 0;
+    s->gz = gzopen(path, "rb");
+    if (!s->gz) {
+        snprintf(err, errn, "cannot open '%s': %s", path, errno ? strerror(errno) : "out of memory");
+        free(s);
+        return NULL;
+    }
+    gzbuffer(s->gz, 128 * 1024);
+    return s;
+}
+
+Source *source_open_memory(const char *data, size_t size)
+{
+    Source *s = calloc(1, sizeof *s);
+    if (s) {
+        s->data = data;
+        s->size = size;
+    }
+    return s;
+}
+
+void source_close(Source *s)
+{
+    if (!s)
+        return;
+    if (s->gz)
+        gzclose(s->gz);
+    free(s);
+}
+
+size_t source_read(void *source, char *dst, size_t n, bool *failed)
+{
+    Source *s = source;
+    if (!s->gz) {
+        size_t k = s->size - s->pos < n ? s->size - s->pos : n;
+        memcpy(dst, s->data + s->pos, k);
+        s->pos += k;
+        return k;
+    }
+    if (n > (1u << 30))
+        n = 1u << 30;
+    int got = gzread(s->gz, dst, (unsigned)n);
+    if (got < 0) {
+        *failed = true;
+        return 0;
+    }
+    if (got == 0) {
+        int e;
+        gzerror(s->gz, &e);
+        /* a truncated gzip stream reads as end of data with Z_BUF_ERROR */
+        if (e != Z_OK && e != Z_STREAM_END)
+            *failed = true;
+    }
+    return (size_t)got;
+}
+
+static bool has_scheme(const char *ref)
+{
+    const char *p = ref;
+    while ((*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z') || (*p >= '0' && *p <= '9') ||
+           *p == '+' || *p == '-' || *p == '.')
+        p++;
+    return *p == ':' && p - ref > 1; /* one letter would be a drive */
+}
+
+char *resource_resolve_local(const char *base, const char *ref, char **fragment)
+{
+    *fragment = NULL;
+    if (strncmp(ref, "file://", 7) == 0)
+        ref += 7;
+    else if (strncmp(ref, "file:", 5) == 0)
+        ref += 5;
+    else if (has_scheme(ref))
+        return NULL;
+    const char *hash = strchr(ref, '#');
+    size_t rlen = hash ? (size_t)(hash - ref) : strlen(ref);
+    if (hash) {
+        *fragment = malloc(strlen(hash + 1) + 1);
+        if (!*fragment)
+            return NULL;
+        strcpy(*fragment, hash + 1);
+    }
+    size_t dlen = 0;
+    if (ref[0] != '/' && base) {
+        const char *slash = strrchr(base, '/');
+        dlen = slash ? (size_t)(slash - base) + 1 : 0;
+    }
+    char *out = malloc(dlen + rlen + 1);
+    if (!out) {
+        free(*fragment);
+        *fragment = NULL;
+        return NULL;
+    }
+    if (dlen)
+        memcpy(out, base, dlen);
+    memcpy(out + dlen, ref, rlen);
+    out[dlen + rlen] = '\0';
+    return out;
+}

@@ -1,0 +1,211 @@
+/* The scene: creation and destruction of what it owns. */
+#include "scene.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static char *dup_str(const char *s)
+{
+    size_t n = strlen(s) + 1;
+    char *d = malloc(n);
+    if (d)
+        memcpy(d, s, n);
+    return d;
+}
+
+/* Appends p to a growing pointer array. */
+static bool push(void ***items, size_t *count, size_t *cap, void *p)
+{
+    if (*count == *cap) {
+        size_t c = *cap ? *cap * 2 : 16;
+        void **a = realloc(*items, c * sizeof *a);
+        if (!a)
+            return false;
+        *items = a;
+        *cap = c;
+    }
+    (*items)[(*count)++] = p;
+    return true;
+}
+
+Scene *scene_new(const Registry *registry, const char *url)
+{
+    Scene *s = calloc(1, sizeof *s);
+    if (!s)
+        return NULL;
+    s->registry = registry;
+    s->url = dup_str(url ? url : "-");
+    if (!s->url) {
+        free(s);
+        return NULL;
+    }
+    return s;
+}
+
+bool statements_append(StatementList *l, StatementKind kind, void *item)
+{
+    if (l->count == l->cap) {
+        size_t c = l->cap ? l->cap * 2 : 8;
+        Statement *a = realloc(l->items, c * sizeof *a);
+        if (!a)
+            return false;
+        l->items = a;
+        l->cap = c;
+    }
+    Statement *st = &l->items[l->count++];
+    st->kind = kind;
+    if (kind == ST_NODE)
+        st->u.node = item;
+    else if (kind == ST_PROTO)
+        st->u.proto = item;
+    else
+        st->u.route = item;
+    return true;
+}
+
+void statements_free(StatementList *l)
+{
+    free(l->items);
+    memset(l, 0, sizeof *l);
+}
+
+static void node_free(Node *n)
+{
+    if (n->values)
+        for (int k = 0; k < n->type->field_count; k++)
+            value_free(&n->values[k]);
+    free(n->values);
+    free(n->name);
+    free(n->is);
+    free(n->defaulted);
+    if (n->inner) {
+        statements_free(n->inner);
+        free(n->inner);
+    }
+    if (n->instance) {
+        free(n->instance->roots);
+        free(n->instance->routes);
+        free(n->instance->links);
+        free(n->instance);
+    }
+    free(n);
+}
+
+void scene_free(Scene *s)
+{
+    if (!s)
+        return;
+    for (size_t k = 0; k < s->node_count; k++)
+        node_free(s->nodes[k]);
+    for (size_t k = 0; k < s->proto_count; k++) {
+        ProtoDef *p = s->protos[k];
+        value_free(&p->urls);
+        statements_free(&p->body);
+        free(p->impl_to_extern);
+        free(p);
+    }
+    for (size_t k = 0; k < s->type_count; k++)
+        node_type_free(s->types[k]);
+    for (size_t k = 0; k < s->route_count; k++)
+        free(s->routes[k]);
+    for (size_t k = 0; k < s->external_count; k++)
+        scene_free(s->externals[k]);
+    statements_free(&s->statements);
+    free(s->nodes);
+    free(s->types);
+    free(s->protos);
+    free(s->routes);
+    free(s->externals);
+    free(s->url);
+    free(s);
+}
+
+Node *scene_new_node(Scene *s, const NodeType *t)
+{
+    Node *n = calloc(1, sizeof *n);
+    if (!n)
+        return NULL;
+    n->type = t;
+    n->values = calloc((size_t)(t->field_count ? t->field_count : 1), sizeof *n->values);
+    if (!n->values) {
+        free(n);
+        return NULL;
+    }
+    for (int k = 0; k < t->field_count; k++) {
+        if (!value_copy(&n->values[k], &t->fields[k].default_value)) {
+            for (int j = 0; j < k; j++)
+                value_free(&n->values[j]);
+            free(n->values);
+            free(n);
+            return NULL;
+        }
+    }
+    n->id = (uint32_t)s->node_count;
+    if (!push((void ***)&s->nodes, &s->node_count, &s->node_cap, n)) {
+        node_free(n);
+        return NULL;
+    }
+    return n;
+}
+
+bool scene_adopt_type(Scene *s, NodeType *t)
+{
+    return push((void ***)&s->types, &s->type_count, &s->type_cap, t);
+}
+
+ProtoDef *scene_new_proto(Scene *s, NodeType *interface, bool external)
+{
+    ProtoDef *p = calloc(1, sizeof *p);
+    if (!p)
+        return NULL;
+    if (!push((void ***)&s->protos, &s->proto_count, &s->proto_cap, p)) {
+        free(p);
+        return NULL;
+    }
+    p->type = interface;
+    p->external = external;
+    value_init(&p->urls, VT_MFString);
+    interface->proto = p;
+    return p;
+}
+
+Route *scene_new_route(Scene *s)
+{
+    Route *r = calloc(1, sizeof *r);
+    if (r && !push((void ***)&s->routes, &s->route_count, &s->route_cap, r)) {
+        free(r);
+        return NULL;
+    }
+    return r;
+}
+
+bool scene_adopt_external(Scene *s, Scene *ext)
+{
+    return push((void ***)&s->externals, &s->external_count, &s->external_cap, ext);
+}
+
+const NodeType *node_effective_type(const Node *n)
+{
+    for (int depth = 0; n && depth <= SCENE_MAX_PROTO_DEPTH; depth++) {
+        if (!n->type->proto)
+            return n->type;
+        const struct ProtoDef *p = n->type->proto;
+        if (p->external)
+            p = p->impl;
+        if (!p)
+            return NULL;
+        /* the first node statement of the body */
+        const Node *first = NULL;
+        for (size_t k = 0; k < p->body.count && !first; k++)
+            if (p->body.items[k].kind == ST_NODE)
+                first = p->body.items[k].u.node;
+        n = first;
+    }
+    return NULL;
+}
+
+unsigned node_kinds(const Node *n)
+{
+    const NodeType *t = node_effective_type(n);
+    return t ? t->kinds : NK_ANY;
+}

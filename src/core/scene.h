@@ -1,0 +1,115 @@
+/* The scene graph: nodes, routes, PROTO definitions and instances, the
+ * statements of a file in their order (DESIGN 4).
+ *
+ * Ownership: the Scene owns every node, route, PROTO definition and node
+ * type it creates, and frees them all at once; field values hold plain
+ * pointers to nodes (a USE'd node is the same node, spec 4.6.2), so a node
+ * may be shared and graphs may have cycles (a Script's field USE-ing the
+ * Script itself). */
+#ifndef VRML_SCENE_H
+#define VRML_SCENE_H
+
+#include "registry.h"
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+typedef struct Route {
+    Node *from; int from_field;
+    Node *to; int to_field;
+    int line, col;
+} Route;
+
+typedef enum { ST_NODE, ST_PROTO, ST_ROUTE } StatementKind;
+
+typedef struct {
+    StatementKind kind;
+    union { Node *node; struct ProtoDef *proto; Route *route; } u;
+} Statement;
+
+typedef struct {
+    Statement *items;
+    size_t count, cap;
+} StatementList;
+
+/* "field IS interfaceField" inside a PROTO body (4.8.3); access is how
+ * the inner name is used (set_x: an eventIn of exposedField x). */
+typedef struct { int field, iface_field; Access access; } IsLink;
+
+/* An IS connection of an expanded instance: the interface member iface
+ * of the instance and the inner node's field. */
+typedef struct { int iface; Node *node; int field; } InstanceLink;
+
+typedef struct ProtoInstance {
+    Node **roots;          /* copies of the body's nodes; roots[0] is the
+                              node that stands for the instance (4.8.3) */
+    size_t root_count;
+    Route **routes;        /* copies of the body's routes (scene-owned) */
+    size_t route_count;
+    InstanceLink *links;
+    size_t link_count;
+} ProtoInstance;
+
+struct Node {
+    const NodeType *type;
+    char *name;                 /* DEF name, owned; NULL if none */
+    Value *values;              /* type->field_count values, owned */
+    uint32_t id;                /* creation order in the scene, from 0 */
+    int line, col;
+    IsLink *is;                 /* only on nodes of PROTO bodies */
+    int is_count;
+    StatementList *inner;       /* PROTO/ROUTE statements written inside
+                                   this node's body, for printing */
+    ProtoInstance *instance;    /* PROTO instances once expanded */
+    bool *defaulted;            /* PROTO instances: field k holds a copy
+                                   of the node default, not file text */
+};
+
+typedef struct ProtoDef {
+    NodeType *type;             /* the interface; owned by the scene */
+    bool external;
+    Value urls;                 /* EXTERNPROTO: MFString */
+    StatementList body;         /* PROTO: nested PROTOs, nodes, routes */
+    struct ProtoDef *impl;      /* EXTERNPROTO: the PROTO found, or NULL */
+    int *impl_to_extern;        /* impl interface index -> ours, or -1 */
+    int line, col;
+} ProtoDef;
+
+/* Bounds that keep bad input from exhausting the machine. */
+#define SCENE_MAX_PROTO_DEPTH 64          /* nested instance expansion */
+#define SCENE_MAX_EXPANDED_NODES 1000000  /* nodes made by expansion */
+
+typedef struct Scene {
+    const Registry *registry;
+    char *url;                  /* where it was read from; owned */
+    StatementList statements;   /* the file's top level, in order */
+    Node **nodes; size_t node_count, node_cap;
+    NodeType **types; size_t type_count, type_cap;
+    ProtoDef **protos; size_t proto_count, proto_cap;
+    Route **routes; size_t route_count, route_cap;
+    struct Scene **externals; size_t external_count, external_cap;
+    size_t expanded_nodes;
+} Scene;
+
+Scene *scene_new(const Registry *registry, const char *url);
+void scene_free(Scene *s);
+
+/* A node of type t with the type's default values (shared node pointers
+ * for node defaults). NULL when out of memory. */
+Node *scene_new_node(Scene *s, const NodeType *t);
+bool scene_adopt_type(Scene *s, NodeType *t);
+ProtoDef *scene_new_proto(Scene *s, NodeType *interface, bool external);
+Route *scene_new_route(Scene *s);
+bool scene_adopt_external(Scene *s, Scene *ext);
+
+bool statements_append(StatementList *l, StatementKind kind, void *item);
+void statements_free(StatementList *l);
+
+/* The node's own non-PROTO type: for a PROTO instance, the type of its
+ * first body node, followed through nested instances (4.8.3). NULL for an
+ * instance of an EXTERNPROTO without a body. */
+const NodeType *node_effective_type(const Node *n);
+unsigned node_kinds(const Node *n);
+
+#endif
