@@ -24,3 +24,7 @@ add_test(NAME corpus_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus_check.sh
          $<TARGET_FILE:vrml> ${CORPUS} ${CMAKE_CURRENT_SOURCE_DIR}/corpus_errors.tsv ${CORPUS_SECONDS})
 add_test(NAME openvrml_parser_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openvrml_check.sh
          $<TARGET_FILE:vrml> ${CORPUS}/openvrml-tests)
+vrml_unit_test(test_numbers)
+vrml_unit_test(test_writer)
+add_test(NAME worlds_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/worlds_check.sh
+         $<TARGET_FILE:vrml> ${PROJECT_SOURCE_DIR}/worlds)
