@@ -173,7 +173,7 @@ static void test_unknown_and_misplaced(void **state)
     expect_error(HDR "Transform { children [ Group {} }", 2, "expected a node");
     Parsed p;
     /* a node where the spec does not allow its kind is a warning */
-    parsed_text(&p, HDR "Group { children Shape {} }\nShape { geometry Material {} }");
+    parsed_text(&p, HDR "Group { children Box {} }\nShape { geometry Material {} }");
     assert_non_null(p.scene);
     const Diag *w = first_diag(&p, DIAG_WARNING);
     assert_non_null(w);
@@ -429,6 +429,43 @@ static void test_gzip_input(void **state)
     unlink(path);
 }
 
+/* The catalogue's defaults, parsed: spot checks against nodesRef.md. */
+static void test_catalogue_defaults(void **state)
+{
+    (void)state;
+    Registry reg;
+    DiagList d;
+    registry_init(&reg);
+    diag_init(&d);
+    assert_true(catalog_register(&reg, &d));
+    assert_int_equal(reg.count, 54);
+    const NodeType *vp = registry_find(&reg, "Viewpoint");
+    assert_true(vp->fields[node_type_field(vp, "fieldOfView")].default_value.u.f == 0.785398f);
+    const NodeType *ni = registry_find(&reg, "NavigationInfo");
+    const Value *av = &ni->fields[node_type_field(ni, "avatarSize")].default_value;
+    assert_int_equal(av->u.mf.count, 3);
+    assert_true(((float *)av->u.mf.data)[1] == 1.6f);
+    const Value *ty = &ni->fields[node_type_field(ni, "type")].default_value;
+    assert_string_equal(((char **)ty->u.mf.data)[1], "ANY");
+    const NodeType *ex = registry_find(&reg, "Extrusion");
+    assert_int_equal(ex->fields[node_type_field(ex, "crossSection")].default_value.u.mf.count, 5);
+    assert_int_equal(ex->fields[node_type_field(ex, "orientation")].default_value.u.mf.count, 1);
+    const NodeType *tr = registry_find(&reg, "Transform");
+    const Value *rot = &tr->fields[node_type_field(tr, "rotation")].default_value;
+    assert_true(rot->u.v[2] == 1.0f && rot->u.v[3] == 0.0f);
+    assert_true(tr->kinds & NK_CHILD);
+    const NodeType *box = registry_find(&reg, "Box");
+    assert_true(box->kinds == NK_GEOMETRY);
+    const NodeType *mt = registry_find(&reg, "MovieTexture");
+    assert_true((mt->kinds & NK_TEXTURE) && (mt->kinds & NK_SOUND_SOURCE));
+    const NodeType *sp = registry_find(&reg, "SpotLight");
+    assert_true(sp->fields[node_type_field(sp, "beamWidth")].default_value.u.f == 1.570796f);
+    assert_true(sp->fields[node_type_field(sp, "cutOffAngle")].default_value.u.f == 0.785398f);
+    assert_int_equal(sp->field_count, 10);
+    registry_free(&reg);
+    diag_free(&d);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -449,6 +486,7 @@ int main(void)
         cmocka_unit_test(test_script),
         cmocka_unit_test(test_externproto),
         cmocka_unit_test(test_gzip_input),
+        cmocka_unit_test(test_catalogue_defaults),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
