@@ -39,10 +39,23 @@ add_library(vrml_core STATIC
   src/core/writer.c)
 target_link_libraries(vrml_core PUBLIC ZLIB::ZLIB m)
 
-add_library(vrml_nodes STATIC src/nodes/catalog.c)
-target_link_libraries(vrml_nodes PUBLIC vrml_core)
+add_library(vrml_events STATIC
+  src/events/cascade.c
+  src/events/clock.c
+  src/events/timeline.c
+  src/events/trace.c
+  src/events/world.c)
+target_link_libraries(vrml_events PUBLIC vrml_core)
 
-add_executable(vrml src/app/main.c)
+add_library(vrml_nodes STATIC
+  src/nodes/behaviours.c
+  src/nodes/catalog.c
+  src/nodes/grouping.c
+  src/nodes/interpolators.c
+  src/nodes/time_sensor.c)
+target_link_libraries(vrml_nodes PUBLIC vrml_events)
+
+add_executable(vrml src/app/main.c src/app/trace_cmd.c)
 target_link_libraries(vrml PRIVATE vrml_nodes)
 
 include(CTest)

@@ -28,3 +28,9 @@ vrml_unit_test(test_numbers)
 vrml_unit_test(test_writer)
 add_test(NAME worlds_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/worlds_check.sh
          $<TARGET_FILE:vrml> ${PROJECT_SOURCE_DIR}/worlds)
+add_test(NAME golden_traces COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/events/run_golden.sh
+         $<TARGET_FILE:vrml> ${CMAKE_CURRENT_SOURCE_DIR}/events)
+add_test(NAME timeline_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/events/timeline_errors.sh
+         $<TARGET_FILE:vrml> ${CMAKE_CURRENT_SOURCE_DIR}/events)
+add_test(NAME corpus_trace COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus_trace.sh
+         $<TARGET_FILE:vrml> ${CORPUS} ${CORPUS_SECONDS}0)

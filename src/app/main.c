@@ -4,6 +4,7 @@
 #include "../core/parser.h"
 #include "../core/writer.h"
 #include "../nodes/catalog.h"
+#include "commands.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -11,7 +12,9 @@
 static int usage(FILE *out)
 {
     fputs("usage: vrml check FILE      parse and validate (exit 0 valid, 1 not)\n"
-          "       vrml print FILE      write the world as canonical VRML97\n", out);
+          "       vrml print FILE      write the world as canonical VRML97\n"
+          "       vrml trace FILE [--until T] [--step S] [--start T0] [--timeline FILE]\n"
+          "                            run on a simulated clock, print delivered events\n", out);
     return out == stdout ? 0 : 2;
 }
 
@@ -19,7 +22,8 @@ int main(int argc, char **argv)
 {
     if (argc == 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0))
         return usage(stdout);
-    if (argc != 3 || (strcmp(argv[1], "check") != 0 && strcmp(argv[1], "print") != 0))
+    bool trace = argc >= 2 && strcmp(argv[1], "trace") == 0;
+    if (!trace && (argc != 3 || (strcmp(argv[1], "check") != 0 && strcmp(argv[1], "print") != 0)))
         return usage(stderr);
     DiagList diags;
     diag_init(&diags);
@@ -29,6 +33,12 @@ int main(int argc, char **argv)
         diag_print(&diags, stderr);
         fputs("vrml: cannot build the node catalogue\n", stderr);
         return 2;
+    }
+    if (trace) {
+        int rc = cmd_trace(&reg, argc - 2, argv + 2);
+        registry_free(&reg);
+        diag_free(&diags);
+        return rc;
     }
     Scene *scene = vrml_parse_file(&reg, argv[2], &diags);
     diag_print(&diags, stderr);

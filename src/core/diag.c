@@ -69,8 +69,12 @@ void diag_print(const DiagList *d, FILE *out)
 {
     for (size_t k = 0; k < d->count; k++) {
         const Diag *g = &d->items[k];
-        fprintf(out, "%s:%d:%d: %s: %s\n", g->file ? g->file : "-", g->line,
-                g->col, g->severity == DIAG_ERROR ? "error" : "warning",
+        /* column 0: a line-oriented input (timelines) */
+        if (g->col > 0)
+            fprintf(out, "%s:%d:%d: ", g->file ? g->file : "-", g->line, g->col);
+        else
+            fprintf(out, "%s:%d: ", g->file ? g->file : "-", g->line);
+        fprintf(out, "%s: %s\n", g->severity == DIAG_ERROR ? "error" : "warning",
                 g->message ? g->message : "(out of memory)");
     }
     if (d->warnings > d->max_warnings)

@@ -12,7 +12,7 @@ typedef enum { DIAG_WARNING, DIAG_ERROR } DiagSeverity;
 typedef struct {
     DiagSeverity severity;
     char *file;     /* owned */
-    int line, col;  /* 1-based; col counts bytes */
+    int line, col;  /* 1-based; col counts bytes, 0 for none */
     char *message;  /* owned */
 } Diag;
 

@@ -557,6 +557,7 @@ static bool parse_node(Parser *P, const Token *type_tok, const char *def_name, N
         return oom_at(P, line, col);
     n->line = line;
     n->col = col;
+    n->is_template = P->template_depth > 0;
     if (def_name) {
         /* named before its body is read: the body may USE or ROUTE it */
         if (!(n->name = dup_str(def_name)) || !name_map_put(P->defs, def_name, n))

@@ -24,6 +24,7 @@ typedef struct {
     CopyMap map;
     int depth;
     const Node *site;           /* where to report errors */
+    Node *owner;                /* set as the copies' owner */
 } CopyCtx;
 
 static size_t map_slot(const CopyMap *m, const Node *key)
@@ -142,6 +143,7 @@ static Node *copy_node(CopyCtx *c, const Node *t)
         strcpy(n->name, t->name);
     n->line = t->line;
     n->col = t->col;
+    n->owner = c->owner;
     for (int k = 0; k < t->type->field_count; k++) {
         value_free(&n->values[k]);
         const IsLink *value_link = NULL;
@@ -181,7 +183,7 @@ static bool expand(Scene *s, Node *inst, int depth, DiagList *diags, const char 
 {
     const ProtoDef *p = inst->type->proto;
     CopyCtx c = { .scene = s, .diags = diags, .file = file, .instance = inst,
-                  .depth = depth, .site = inst };
+                  .depth = depth, .site = inst, .owner = inst };
     if (depth > SCENE_MAX_PROTO_DEPTH) {
         char msg[200];
         snprintf(msg, sizeof msg, "PROTO %s expands more than %d levels deep (does it instantiate itself?)",
@@ -235,7 +237,7 @@ static bool expand(Scene *s, Node *inst, int depth, DiagList *diags, const char 
 bool proto_instantiate(Scene *s, Node *instance, const bool *set,
                        DiagList *diags, const char *file)
 {
-    CopyCtx c = { .scene = s, .diags = diags, .file = file, .site = instance };
+    CopyCtx c = { .scene = s, .diags = diags, .file = file, .site = instance, .owner = instance };
     const NodeType *t = instance->type;
     instance->defaulted = calloc((size_t)t->field_count + 1, sizeof *instance->defaulted);
     if (!instance->defaulted)

@@ -64,6 +64,10 @@ struct Node {
     ProtoInstance *instance;    /* PROTO instances once expanded */
     bool *defaulted;            /* PROTO instances: field k holds a copy
                                    of the node default, not file text */
+    bool is_template;           /* part of a PROTO body or interface
+                                   default: never runs, only copied */
+    Node *owner;                /* the PROTO instance whose copy this
+                                   node is part of; NULL at file level */
 };
 
 typedef struct ProtoDef {

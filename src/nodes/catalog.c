@@ -2,6 +2,7 @@
 #include "catalog.h"
 
 #include "../core/parser.h"
+#include "behaviours.h"
 
 #include <stddef.h>
 
@@ -62,6 +63,7 @@ bool catalog_register(Registry *r, DiagList *diags)
         NodeType *t = node_type_new(catalog_nodes[k].name, catalog_nodes[k].kinds);
         if (!t)
             return false;
+        t->behaviour = node_behaviour(t->name);
         for (size_t j = 0; j < catalog_nodes[k].count; j++) {
             const CatalogField *f = &catalog_fields[next++];
             Value v;

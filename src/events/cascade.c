@@ -1,0 +1,180 @@
+/* The event cascade and the frame phases (4.10.3-4.10.5, 4.11). */
+#include "world_internal.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static bool enqueue(World *w, Node *to, int field, const Route *route, const Value *v)
+{
+    if (w->qcount == w->qcap) {
+        size_t cap = w->qcap ? w->qcap * 2 : 64;
+        Delivery *q = malloc(cap * sizeof *q);
+        if (!q)
+            return false;
+        for (size_t k = 0; k < w->qcount; k++)
+            q[k] = w->queue[(w->qhead + k) % w->qcap];
+        free(w->queue);
+        w->queue = q;
+        w->qcap = cap;
+        w->qhead = 0;
+    }
+    Delivery *d = &w->queue[(w->qhead + w->qcount) % w->qcap];
+    if (!value_copy(&d->value, v))
+        return false;
+    d->to = to;
+    d->field = field;
+    d->route = route;
+    w->qcount++;
+    return true;
+}
+
+static void trace_delivery(World *w, const Delivery *d)
+{
+    char from[300], to[300];
+    const Route *r = d->route;
+    event_name(&d->to->type->fields[d->field], false, to, sizeof to);
+    fprintf(w->trace, "%.6f ", w->now);
+    if (r) {
+        event_name(&r->from->type->fields[r->from_field], true, from, sizeof from);
+        fprintf(w->trace, "%s.%s ", world_label(w, r->from), from);
+    } else {
+        fputs("- ", w->trace);
+    }
+    fprintf(w->trace, "%s.%s ", world_label(w, d->to), to);
+    trace_value(w, w->trace, &d->value);
+    fputc('\n', w->trace);
+}
+
+static void run_cascade(World *w);
+
+/* An event reaches eventIn `field` of n: the node's behaviour, or the
+ * generic one; into a PROTO instance, on to the inner members. */
+static void deliver(World *w, Node *n, int field, const Value *v)
+{
+    const FieldDef *f = &n->type->fields[field];
+    FieldRt *fr = world_field_rt(w, n, field);
+    if (fr && fr->ndown) {
+        for (uint32_t k = 0; k < fr->ndown; k++) {
+            Target t = fr->down[k];
+            FieldRt *inner = world_field_rt(w, t.node, t.field);
+            if (!inner || inner->in_epoch == w->epoch)
+                continue; /* 4.10.4 holds inside instances too */
+            inner->in_epoch = w->epoch;
+            deliver(w, t.node, t.field, v);
+        }
+    }
+    const NodeBehaviour *b = n->type->behaviour;
+    if (b && b->event_in && b->event_in(w, n, field, v))
+        return;
+    if (f->access == ACC_EXPOSED)
+        world_set_field(w, n, field, v); /* 4.7: set_x sets x, emits x_changed */
+}
+
+void world_emit(World *w, Node *n, int field, const Value *v)
+{
+    FieldRt *f = world_field_rt(w, n, field);
+    if (!f || f->out_epoch == w->epoch)
+        return; /* 4.10.4: one event per eventOut per timestamp */
+    f->out_epoch = w->epoch;
+    for (uint32_t k = 0; k < f->nroutes; k++) {
+        const Route *r = f->routes[k];
+        enqueue(w, r->to, r->to_field, r, v);
+    }
+    /* an inner eventOut IS'd to the interface leaves the instance now */
+    for (uint32_t k = 0; k < f->nup; k++)
+        world_emit(w, f->up[k].node, f->up[k].field, v);
+    if (!w->in_cascade)
+        run_cascade(w); /* a sensor's eventOut starts a cascade of its own */
+}
+
+void world_set_field(World *w, Node *n, int field, const Value *v)
+{
+    Value copy;
+    if (!value_copy(&copy, v))
+        return;
+    value_free(&n->values[field]);
+    n->values[field] = copy;
+    world_emit(w, n, field, &n->values[field]);
+}
+
+/* Breadth-first: deliveries in the order they were queued. */
+static void run_cascade(World *w)
+{
+    w->in_cascade = true;
+    while (w->qcount) {
+        Delivery d = w->queue[w->qhead];
+        w->qhead = (w->qhead + 1) % w->qcap;
+        w->qcount--;
+        FieldRt *f = world_field_rt(w, d.to, d.field);
+        if (f && f->in_epoch != w->epoch) {
+            f->in_epoch = w->epoch; /* 4.10.4: one event per eventIn */
+            w->delivered++;
+            if (w->trace)
+                trace_delivery(w, &d);
+            deliver(w, d.to, d.field, &d.value);
+        }
+        value_free(&d.value);
+    }
+    w->in_cascade = false;
+}
+
+bool world_send(World *w, Node *n, int field, const Value *v, double t)
+{
+    if (w->npending == w->pending_cap) {
+        size_t cap = w->pending_cap ? w->pending_cap * 2 : 16;
+        Pending *p = realloc(w->pending, cap * sizeof *p);
+        if (!p)
+            return false;
+        w->pending = p;
+        w->pending_cap = cap;
+    }
+    /* keep time order; equal times stay in arrival order */
+    size_t k = w->npending;
+    while (k > 0 && w->pending[k - 1].t > t)
+        k--;
+    memmove(&w->pending[k + 1], &w->pending[k], (w->npending - k) * sizeof *w->pending);
+    Pending *p = &w->pending[k];
+    if (!value_copy(&p->value, v)) {
+        memmove(&w->pending[k], &w->pending[k + 1], (w->npending - k) * sizeof *w->pending);
+        return false;
+    }
+    p->node = n;
+    p->field = field;
+    p->t = t;
+    w->npending++;
+    return true;
+}
+
+void world_tick(World *w)
+{
+    /* 1. the frame's timestamp; a new one starts a new round of 4.10.4 */
+    double now = clock_now(w->clock);
+    if (!w->started || now != w->now)
+        w->epoch++;
+    w->started = true;
+    w->now = now;
+    /* 2. events sent in from outside, each its own cascade, first to
+     *    their eventIns */
+    size_t done = 0;
+    while (done < w->npending && w->pending[done].t <= now) {
+        Pending *p = &w->pending[done++];
+        FieldRt *f = world_field_rt(w, p->node, p->field);
+        if (f && f->in_epoch != w->epoch) {
+            Delivery d = { p->node, p->field, NULL, p->value };
+            f->in_epoch = w->epoch;
+            w->delivered++;
+            if (w->trace)
+                trace_delivery(w, &d);
+            w->in_cascade = true;
+            deliver(w, p->node, p->field, &p->value);
+            run_cascade(w);
+        }
+        value_free(&p->value);
+    }
+    memmove(w->pending, w->pending + done, (w->npending - done) * sizeof *w->pending);
+    w->npending -= done;
+    /* 3-4. time-dependent nodes in creation order; each eventOut they
+     *      emit runs its cascade before the next */
+    for (size_t k = 0; k < w->ntimed; k++)
+        w->timed[k]->type->behaviour->tick(w, w->timed[k], now);
+}

@@ -1,0 +1,212 @@
+#define _POSIX_C_SOURCE 200809L /* getline */
+/* Timeline files. See timeline.h. */
+#include "timeline.h"
+
+#include "../core/parser.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+
+void timeline_free(Timeline *t)
+{
+    for (size_t k = 0; k < t->count; k++)
+        value_free(&t->items[k].value);
+    free(t->items);
+    t->items = NULL;
+    t->count = 0;
+}
+
+static char *skip_space(char *p)
+{
+    while (*p == ' ' || *p == '\t' || *p == '\r')
+        p++;
+    return p;
+}
+
+/* SFNode / MFNode values name nodes by label: NULL, A, or [ A B ]. */
+static bool parse_nodes(World *w, char *text, ValueType type, Value *out, char *err, size_t n)
+{
+    value_init(out, type);
+    char *p = text;
+    bool list = *p == '[';
+    if (list)
+        p++;
+    size_t count = 0, cap = 0;
+    Node **nodes = NULL;
+    for (;;) {
+        p = skip_space(p);
+        while (*p == ',')
+            p = skip_space(p + 1);
+        if (*p == '\0' || (list && *p == ']'))
+            break;
+        char *end = p;
+        while (*end && *end != ' ' && *end != '\t' && *end != ',' && *end != ']' && *end != '\r')
+            end++;
+        char saved = *end;
+        *end = '\0';
+        Node *node = NULL;
+        if (strcmp(p, "NULL") != 0 && !(node = world_find(w, p))) {
+            snprintf(err, n, "unknown node '%s'", p);
+            free(nodes);
+            return false;
+        }
+        *end = saved;
+        if (type == VT_SFNode) {
+            out->u.node = node;
+            p = skip_space(end);
+            if (*p) {
+                snprintf(err, n, "an SFNode value is one node name or NULL");
+                return false;
+            }
+            return true;
+        }
+        if (!node) {
+            snprintf(err, n, "NULL is not allowed in an MFNode value");
+            free(nodes);
+            return false;
+        }
+        if (count == cap) {
+            cap = cap ? cap * 2 : 4;
+            Node **g = realloc(nodes, cap * sizeof *g);
+            if (!g) {
+                free(nodes);
+                snprintf(err, n, "out of memory");
+                return false;
+            }
+            nodes = g;
+        }
+        nodes[count++] = node;
+        p = end;
+    }
+    if (list && *p != ']') {
+        free(nodes);
+        snprintf(err, n, "expected ']'");
+        return false;
+    }
+    out->u.mf.count = count;
+    out->u.mf.data = nodes;
+    return true;
+}
+
+static bool parse_line(World *w, char *line, TimelineEntry *e, char *err, size_t n)
+{
+    char *p = skip_space(line), *end;
+    errno = 0;
+    e->t = strtod(p, &end);
+    if (end == p || errno || (*end != ' ' && *end != '\t')) {
+        snprintf(err, n, "expected a time at the start of the line");
+        return false;
+    }
+    p = skip_space(end);
+    if (strncmp(p, "snap", 4) == 0 && *skip_space(p + 4) == '\0') {
+        e->snap = true;
+        return true;
+    }
+    if (strncmp(p, "set", 3) != 0 || (p[3] != ' ' && p[3] != '\t')) {
+        snprintf(err, n, "expected 'set' or 'snap' after the time");
+        return false;
+    }
+    p = skip_space(p + 3);
+    char *dot = strchr(p, '.');
+    end = p;
+    while (*end && *end != ' ' && *end != '\t')
+        end++;
+    if (!dot || dot > end) {
+        snprintf(err, n, "expected NODE.FIELD after 'set'");
+        return false;
+    }
+    *dot = '\0';
+    char saved = *end;
+    *end = '\0';
+    Node *node = world_find(w, p);
+    if (!node) {
+        snprintf(err, n, "unknown node '%s'", p);
+        return false;
+    }
+    Access acc;
+    int field = node_type_event(node->type, dot + 1, true, &acc);
+    if (field < 0 || (acc != ACC_EVENTIN && acc != ACC_EXPOSED)) {
+        snprintf(err, n, "%s (%s) has no eventIn '%s'", p, node->type->name, dot + 1);
+        return false;
+    }
+    *end = saved;
+    char *value = skip_space(end);
+    ValueType type = node->type->fields[field].type;
+    e->node = node;
+    e->field = field;
+    if (type == VT_SFNode || type == VT_MFNode)
+        return parse_nodes(w, value, type, &e->value, err, n);
+    DiagList d;
+    diag_init(&d);
+    bool ok = vrml_parse_value_text(value, type, &e->value, &d);
+    if (!ok)
+        snprintf(err, n, "expected %s value for %s.%s: %s", value_type_name(type), p, dot + 1,
+                 d.count ? d.items[0].message : "bad value");
+    diag_free(&d);
+    return ok;
+}
+
+bool timeline_load(const char *path, World *w, Timeline *out, DiagList *diags)
+{
+    out->items = NULL;
+    out->count = 0;
+    FILE *f = fopen(path, "r");
+    if (!f) {
+        diag_add(diags, DIAG_ERROR, path, 0, 0, "cannot open the timeline: %s", strerror(errno));
+        return false;
+    }
+    char *line = NULL;
+    size_t cap = 0, items_cap = 0;
+    ssize_t len;
+    int lineno = 0;
+    bool ok = true;
+    while (ok && (len = getline(&line, &cap, f)) >= 0) {
+        lineno++;
+        /* '#' starts a comment at the start of a line or after white
+         * space; inside a word it belongs to a label (Shape#3) */
+        for (char *h = line; (h = strchr(h, '#')); h++)
+            if (h == line || h[-1] == ' ' || h[-1] == '\t') {
+                *h = '\0';
+                break;
+            }
+        char *nl = strchr(line, '\n');
+        if (nl)
+            *nl = '\0';
+        if (*skip_space(line) == '\0')
+            continue;
+        TimelineEntry e = { .line = lineno };
+        value_init(&e.value, VT_SFBool);
+        char err[512];
+        if (!parse_line(w, line, &e, err, sizeof err)) {
+            diag_add(diags, DIAG_ERROR, path, lineno, 0, "%s", err);
+            value_free(&e.value);
+            ok = false;
+            break;
+        }
+        if (out->count && e.t < out->items[out->count - 1].t) {
+            diag_add(diags, DIAG_ERROR, path, lineno, 0, "time %g goes backwards (the line before is at %g)",
+                     e.t, out->items[out->count - 1].t);
+            value_free(&e.value);
+            ok = false;
+            break;
+        }
+        if (out->count == items_cap) {
+            items_cap = items_cap ? items_cap * 2 : 16;
+            TimelineEntry *g = realloc(out->items, items_cap * sizeof *g);
+            if (!g) {
+                value_free(&e.value);
+                ok = false;
+                break;
+            }
+            out->items = g;
+        }
+        out->items[out->count++] = e;
+    }
+    free(line);
+    fclose(f);
+    if (!ok)
+        timeline_free(out);
+    return ok;
+}

@@ -1,0 +1,31 @@
+/* Timeline files for trace and snap: lines "AT set NODE.FIELD VALUE" (an
+ * event into an eventIn or exposedField at time AT) and "AT snap" (the
+ * render issue), and comments from a '#' at the start of a line or after
+ * white space. NODE is a trace label (world_label), so "Shape#3" works. */
+#ifndef VRML_TIMELINE_H
+#define VRML_TIMELINE_H
+
+#include "../core/diag.h"
+#include "world.h"
+
+typedef struct {
+    double t;
+    bool snap;       /* "AT snap" */
+    Node *node;      /* "AT set": where the event goes */
+    int field;
+    Value value;
+    int line;
+} TimelineEntry;
+
+typedef struct {
+    TimelineEntry *items; /* in file order, times nondecreasing */
+    size_t count;
+} Timeline;
+
+/* Reads and checks the whole file against the world: unknown node or
+ * field, a value of the wrong type, a time going backwards are errors
+ * "FILE:LINE: error: ..." (column 0), and nothing is returned. */
+bool timeline_load(const char *path, World *w, Timeline *out, DiagList *diags);
+void timeline_free(Timeline *t);
+
+#endif

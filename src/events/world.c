@@ -1,0 +1,300 @@
+/* The World: per-node event tables, routes, labels. */
+#include "world_internal.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+NodeRt *world_rt(World *w, const Node *n)
+{
+    if (n->id >= w->nrt) {
+        /* nodes made after the world started (Scripts, later issues) */
+        size_t cap = w->nrt ? w->nrt : 64;
+        while (cap <= n->id)
+            cap *= 2;
+        NodeRt *rt = realloc(w->rt, cap * sizeof *rt);
+        if (!rt)
+            return NULL;
+        memset(rt + w->nrt, 0, (cap - w->nrt) * sizeof *rt);
+        w->rt = rt;
+        w->nrt = cap;
+    }
+    return &w->rt[n->id];
+}
+
+FieldRt *world_field_rt(World *w, const Node *n, int field)
+{
+    NodeRt *r = world_rt(w, n);
+    if (!r)
+        return NULL;
+    if (!r->fields || r->nfields < n->type->field_count) {
+        /* Script types grow while parsing only, so this is set once */
+        int nf = n->type->field_count;
+        FieldRt *f = realloc(r->fields, (size_t)(nf ? nf : 1) * sizeof *f);
+        if (!f)
+            return NULL;
+        memset(f + r->nfields, 0, (size_t)(nf - r->nfields) * sizeof *f);
+        r->fields = f;
+        r->nfields = nf;
+    }
+    return &r->fields[field];
+}
+
+static bool push_target(Target **a, uint32_t *n, Node *node, int field)
+{
+    Target *t = realloc(*a, (*n + 1) * sizeof *t);
+    if (!t)
+        return false;
+    t[*n] = (Target){ node, field };
+    *a = t;
+    (*n)++;
+    return true;
+}
+
+static bool same_route(const Route *r, const Node *from, int ff, const Node *to, int tf)
+{
+    return r->from == from && r->from_field == ff && r->to == to && r->to_field == tf;
+}
+
+/* Adds r to its source's list unless an identical one is there (4.10.2). */
+static bool attach_route(World *w, Route *r)
+{
+    FieldRt *f = world_field_rt(w, r->from, r->from_field);
+    if (!f || !world_field_rt(w, r->to, r->to_field))
+        return false;
+    for (uint32_t k = 0; k < f->nroutes; k++)
+        if (same_route(f->routes[k], r->from, r->from_field, r->to, r->to_field))
+            return true; /* redundant: ignored */
+    if (f->nroutes == f->cap) {
+        uint32_t cap = f->cap ? f->cap * 2 : 2;
+        Route **rs = realloc(f->routes, cap * sizeof *rs);
+        if (!rs)
+            return false;
+        f->routes = rs;
+        f->cap = cap;
+    }
+    f->routes[f->nroutes++] = r;
+    return true;
+}
+
+/* 4.8.3: events into an instance's interface reach the inner members
+ * IS'd to it; events out of inner members leave through the interface. */
+static bool attach_instance(World *w, Node *inst)
+{
+    const ProtoInstance *pi = inst->instance;
+    for (size_t k = 0; k < pi->link_count; k++) {
+        const InstanceLink *l = &pi->links[k];
+        Access a = inst->type->fields[l->iface].access;
+        if (a == ACC_EVENTIN || a == ACC_EXPOSED) {
+            FieldRt *f = world_field_rt(w, inst, l->iface);
+            if (!f || !push_target(&f->down, &f->ndown, l->node, l->field))
+                return false;
+        }
+        if (a == ACC_EVENTOUT || a == ACC_EXPOSED) {
+            FieldRt *f = world_field_rt(w, l->node, l->field);
+            if (!f || !push_target(&f->up, &f->nup, inst, l->iface))
+                return false;
+        }
+    }
+    return true;
+}
+
+static uint32_t next_serial(World *w, const char *type)
+{
+    uintptr_t n = (uintptr_t)name_map_get(&w->type_counts, type) + 1;
+    name_map_put(&w->type_counts, type, (void *)n);
+    return (uint32_t)n;
+}
+
+World *world_new(Scene *scene, const Clock *clock)
+{
+    World *w = calloc(1, sizeof *w);
+    if (!w)
+        return NULL;
+    w->scene = scene;
+    w->clock = clock;
+    name_map_init(&w->labels);
+    name_map_init(&w->type_counts);
+    w->nrt = scene->node_count;
+    w->rt = calloc(w->nrt ? w->nrt : 1, sizeof *w->rt);
+    w->timed = calloc(scene->node_count ? scene->node_count : 1, sizeof *w->timed);
+    if (!w->rt || !w->timed)
+        goto fail;
+    for (size_t k = 0; k < scene->node_count; k++) {
+        Node *n = scene->nodes[k];
+        if (n->is_template)
+            continue;
+        w->rt[n->id].serial = next_serial(w, n->type->name);
+        if (n->instance && !attach_instance(w, n))
+            goto fail;
+        const NodeBehaviour *b = n->type->behaviour;
+        if (b && b->tick)
+            w->timed[w->ntimed++] = n;
+    }
+    for (size_t k = 0; k < scene->route_count; k++) {
+        Route *r = scene->routes[k];
+        if (!r->from->is_template && !r->to->is_template && !attach_route(w, r))
+            goto fail;
+    }
+    for (size_t k = 0; k < scene->node_count; k++) {
+        Node *n = scene->nodes[k];
+        const NodeBehaviour *b = n->type->behaviour;
+        if (!n->is_template && b && b->init && !b->init(w, n))
+            goto fail;
+    }
+    return w;
+fail:
+    world_free(w);
+    return NULL;
+}
+
+void world_free(World *w)
+{
+    if (!w)
+        return;
+    for (size_t k = 0; k < w->scene->node_count && k < w->nrt; k++) {
+        Node *n = w->scene->nodes[k];
+        const NodeBehaviour *b = n->type->behaviour;
+        if (!n->is_template && b && b->destroy && w->rt[k].state)
+            b->destroy(w, n);
+    }
+    for (size_t k = 0; k < w->nrt; k++) {
+        NodeRt *r = &w->rt[k];
+        for (int j = 0; j < r->nfields; j++) {
+            free(r->fields[j].routes);
+            free(r->fields[j].down);
+            free(r->fields[j].up);
+        }
+        free(r->fields);
+        free(r->label);
+    }
+    for (size_t k = 0; k < w->qcount; k++)
+        value_free(&w->queue[(w->qhead + k) % w->qcap].value);
+    for (size_t k = 0; k < w->npending; k++)
+        value_free(&w->pending[k].value);
+    for (size_t k = 0; k < w->nown; k++)
+        free(w->own_routes[k]);
+    free(w->own_routes);
+    free(w->queue);
+    free(w->pending);
+    free(w->rt);
+    free(w->timed);
+    name_map_free(&w->labels);
+    name_map_free(&w->type_counts);
+    free(w);
+}
+
+void world_set_trace(World *w, FILE *out) { w->trace = out; }
+double world_now(const World *w) { return w->now; }
+unsigned long long world_events_delivered(const World *w) { return w->delivered; }
+
+void *world_state(World *w, const Node *n)
+{
+    NodeRt *r = world_rt(w, n);
+    return r ? r->state : NULL;
+}
+
+void world_set_state(World *w, const Node *n, void *state)
+{
+    NodeRt *r = world_rt(w, n);
+    if (r)
+        r->state = state;
+}
+
+static bool can_route(const Node *from, int ff, const Node *to, int tf)
+{
+    if (ff < 0 || ff >= from->type->field_count || tf < 0 || tf >= to->type->field_count)
+        return false;
+    const FieldDef *a = &from->type->fields[ff], *b = &to->type->fields[tf];
+    return (a->access == ACC_EVENTOUT || a->access == ACC_EXPOSED) &&
+           (b->access == ACC_EVENTIN || b->access == ACC_EXPOSED) && a->type == b->type;
+}
+
+bool world_add_route(World *w, Node *from, int from_field, Node *to, int to_field)
+{
+    if (!can_route(from, from_field, to, to_field))
+        return false;
+    FieldRt *f = world_field_rt(w, from, from_field);
+    if (!f)
+        return false;
+    for (uint32_t k = 0; k < f->nroutes; k++)
+        if (same_route(f->routes[k], from, from_field, to, to_field))
+            return true;
+    Route *r = calloc(1, sizeof *r);
+    if (!r)
+        return false;
+    *r = (Route){ from, from_field, to, to_field, 0, 0 };
+    if (w->nown == w->own_cap) {
+        size_t cap = w->own_cap ? w->own_cap * 2 : 8;
+        Route **rs = realloc(w->own_routes, cap * sizeof *rs);
+        if (!rs) {
+            free(r);
+            return false;
+        }
+        w->own_routes = rs;
+        w->own_cap = cap;
+    }
+    w->own_routes[w->nown++] = r;
+    return attach_route(w, r);
+}
+
+bool world_delete_route(World *w, Node *from, int from_field, Node *to, int to_field)
+{
+    if (from_field < 0 || from_field >= from->type->field_count)
+        return false;
+    FieldRt *f = world_field_rt(w, from, from_field);
+    for (uint32_t k = 0; f && k < f->nroutes; k++) {
+        if (same_route(f->routes[k], from, from_field, to, to_field)) {
+            /* keep the others in order; the Route itself stays allocated
+             * (scene or world owned) for deliveries already queued */
+            memmove(&f->routes[k], &f->routes[k + 1], (f->nroutes - k - 1) * sizeof *f->routes);
+            f->nroutes--;
+            return true;
+        }
+    }
+    return false;
+}
+
+const char *world_label(World *w, const Node *n)
+{
+    NodeRt *r = world_rt(w, n);
+    if (!r)
+        return "?";
+    if (r->label)
+        return r->label;
+    char buf[512];
+    if (n->name && n->owner)
+        snprintf(buf, sizeof buf, "%s/%s", world_label(w, n->owner), n->name);
+    else if (n->name)
+        snprintf(buf, sizeof buf, "%s", n->name);
+    else {
+        if (!r->serial)
+            r->serial = next_serial(w, n->type->name);
+        snprintf(buf, sizeof buf, "%s#%u", n->type->name, r->serial);
+    }
+    r->label = malloc(strlen(buf) + 1);
+    if (!r->label)
+        return "?";
+    strcpy(r->label, buf);
+    return r->label;
+}
+
+Node *world_find(World *w, const char *label)
+{
+    if (!w->labels_built) {
+        for (size_t k = 0; k < w->scene->node_count; k++) {
+            Node *n = w->scene->nodes[k];
+            if (!n->is_template)
+                name_map_put(&w->labels, world_label(w, n), n);
+        }
+        w->labels_built = true;
+    }
+    return name_map_get(&w->labels, label);
+}
+
+void event_name(const FieldDef *f, bool as_out, char *buf, size_t n)
+{
+    if (f->access == ACC_EXPOSED)
+        snprintf(buf, n, as_out ? "%s_changed" : "set_%s", f->name);
+    else
+        snprintf(buf, n, "%s", f->name);
+}

@@ -1,0 +1,85 @@
+/* The running world: a parsed Scene plus the event model (spec 4.10,
+ * 4.11). Routes, the cascade with loop breaking, time-dependent nodes and
+ * the trace of delivered events.
+ *
+ * A frame (world_tick) runs these phases, as 4.10.3 describes them:
+ *   1. read the clock: the frame's timestamp;
+ *   2. deliver the events sent in from outside (world_send) for it;
+ *   3. each time-dependent node, in creation order, generates its events;
+ *   4. every event starts a cascade that runs breadth-first along the
+ *      routes, in the order the routes were made (file order);
+ *   (5. Scripts' eventsProcessed, with the Script issue.)
+ * Each eventOut a node emits on its own starts a cascade of its own; all
+ * carry the frame's timestamp. 4.10.4: within one timestamp no eventOut
+ * sends twice and no eventIn receives twice; an event so blocked is not
+ * delivered and not traced. Fan-in: the first event in delivery order
+ * wins, the later ones are blocked by that rule. */
+#ifndef VRML_WORLD_H
+#define VRML_WORLD_H
+
+#include "../core/scene.h"
+#include "clock.h"
+
+#include <stdbool.h>
+#include <stdio.h>
+
+typedef struct World World;
+
+/* Behaviour of a node type, the vtable that NodeType.behaviour points to.
+ * Every hook may be NULL. */
+typedef struct NodeBehaviour {
+    /* Set up per-node state when the world starts. */
+    bool (*init)(World *w, Node *n);
+    void (*destroy)(World *w, Node *n);
+    /* An event arrived at eventIn or exposedField `field`. Return false to
+     * get the generic behaviour (an exposedField takes the value and
+     * emits field_changed; a plain eventIn does nothing). */
+    bool (*event_in)(World *w, Node *n, int field, const Value *v);
+    /* Time-dependent nodes: generate this frame's events. */
+    void (*tick)(World *w, Node *n, double now);
+} NodeBehaviour;
+
+/* Takes the scene and clock (not owned; both outlive the world). */
+World *world_new(Scene *scene, const Clock *clock);
+void world_free(World *w);
+
+/* Trace of delivered events, one line each (NULL: no trace). */
+void world_set_trace(World *w, FILE *out);
+
+/* Runs one frame at the clock's current time (phases above). */
+void world_tick(World *w);
+
+/* Queues an event into eventIn/exposedField `field` for the next frame at
+ * time t (timeline, user input). It counts as the first event to its
+ * eventIn, and is traced as "T - LABEL.FIELD VALUE". */
+bool world_send(World *w, Node *n, int field, const Value *v, double t);
+
+/* The current timestamp (valid during a frame). */
+double world_now(const World *w);
+
+/* For behaviours: emit an eventOut (or exposedField's _changed) now. A
+ * cascade runs it once the current delivery is done. */
+void world_emit(World *w, Node *n, int field, const Value *v);
+/* For behaviours: set an exposedField's value and emit field_changed. */
+void world_set_field(World *w, Node *n, int field, const Value *v);
+/* Per-node state for behaviours (NULL until set). */
+void *world_state(World *w, const Node *n);
+void world_set_state(World *w, const Node *n, void *state);
+
+/* Routes added and deleted while running (4.10.2: an identical route is
+ * ignored). The ends must be an eventOut (or exposedField) and an eventIn
+ * (or exposedField) of equal type; false otherwise. */
+bool world_add_route(World *w, Node *from, int from_field, Node *to, int to_field);
+bool world_delete_route(World *w, Node *from, int from_field, Node *to, int to_field);
+
+/* A node's label: its DEF name; "INSTANCE/NAME" inside a PROTO instance;
+ * "Type#N" when it has no name, N counting that type's nodes from 1 in
+ * creation order. The string belongs to the world. */
+const char *world_label(World *w, const Node *n);
+/* The node with that label, or NULL. */
+Node *world_find(World *w, const char *label);
+
+/* Counters for benchmarks. */
+unsigned long long world_events_delivered(const World *w);
+
+#endif

@@ -1,0 +1,187 @@
+/* TimeSensor (6.50) and the time-dependent node rules (4.6.9).
+ *
+ * Sampled at frames: at each tick an enabled sensor that is inactive
+ * becomes active if it is running at `now` (now >= startTime, before a
+ * stopTime > startTime, and looping or within the first cycle), so a
+ * sensor that would have finished before the world was read sends
+ * nothing. An active one emits, each as its own cascade and in this
+ * order: isActive TRUE (on becoming active), cycleTime (at activation and
+ * when a new cycle begins), fraction_changed, time; then isActive FALSE
+ * when it stops. Its final fraction_changed and time are evaluated at the
+ * end time (the cycle's end or stopTime, whichever is less), not at the
+ * tick that found it. */
+#include "behaviours.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+typedef struct {
+    int cycle_interval, enabled, loop, start_time, stop_time;
+    int cycle_time, fraction_changed, is_active, time;
+    bool active;
+    double cycle_start; /* the beginning of the current cycle */
+} TimeSensorState;
+
+static bool ts_init(World *w, Node *n)
+{
+    TimeSensorState *s = calloc(1, sizeof *s);
+    if (!s)
+        return false;
+    const NodeType *t = n->type;
+    s->cycle_interval = node_type_field(t, "cycleInterval");
+    s->enabled = node_type_field(t, "enabled");
+    s->loop = node_type_field(t, "loop");
+    s->start_time = node_type_field(t, "startTime");
+    s->stop_time = node_type_field(t, "stopTime");
+    s->cycle_time = node_type_field(t, "cycleTime");
+    s->fraction_changed = node_type_field(t, "fraction_changed");
+    s->is_active = node_type_field(t, "isActive");
+    s->time = node_type_field(t, "time");
+    world_set_state(w, n, s);
+    return true;
+}
+
+static void ts_destroy(World *w, Node *n)
+{
+    free(world_state(w, n));
+    world_set_state(w, n, NULL);
+}
+
+static double fv(const Node *n, int k) { return n->values[k].u.t; }
+
+/* 6.50: f = fractionalPart((t - startTime) / cycleInterval), except 1 at
+ * the end of a cycle after startTime. */
+static float fraction_at(const Node *n, const TimeSensorState *s, double t)
+{
+    double start = fv(n, s->start_time), cycle = fv(n, s->cycle_interval);
+    double temp = (t - start) / cycle;
+    double f = temp - floor(temp);
+    if (f == 0.0 && t > start)
+        f = 1.0;
+    return (float)f;
+}
+
+static double cycle_begin(const Node *n, const TimeSensorState *s, double t)
+{
+    double start = fv(n, s->start_time), cycle = fv(n, s->cycle_interval);
+    return start + floor((t - start) / cycle) * cycle;
+}
+
+static void emit_bool(World *w, Node *n, int field, bool b)
+{
+    Value v;
+    value_init(&v, VT_SFBool);
+    v.u.b = b;
+    n->values[field] = v; /* an eventOut's last value */
+    world_emit(w, n, field, &v);
+}
+
+static void emit_time(World *w, Node *n, int field, double t)
+{
+    Value v;
+    value_init(&v, VT_SFTime);
+    v.u.t = t;
+    n->values[field] = v;
+    world_emit(w, n, field, &v);
+}
+
+static void emit_fraction(World *w, Node *n, const TimeSensorState *s, float f)
+{
+    Value v;
+    value_init(&v, VT_SFFloat);
+    v.u.f = f;
+    n->values[s->fraction_changed] = v;
+    world_emit(w, n, s->fraction_changed, &v);
+}
+
+/* Final events evaluated at time `end`, then isActive FALSE. */
+static void finish(World *w, Node *n, TimeSensorState *s, double end)
+{
+    emit_fraction(w, n, s, fraction_at(n, s, end));
+    emit_time(w, n, s->time, end);
+    s->active = false;
+    emit_bool(w, n, s->is_active, false);
+}
+
+static bool running_at(const Node *n, const TimeSensorState *s, double now)
+{
+    double start = fv(n, s->start_time), stop = fv(n, s->stop_time);
+    double cycle = fv(n, s->cycle_interval);
+    if (!(cycle > 0.0) || now < start)
+        return false; /* 6.50: cycleInterval <= 0 is undefined: never runs */
+    if (stop > start && now >= stop)
+        return false;
+    return n->values[s->loop].u.b || now < start + cycle;
+}
+
+static void ts_tick(World *w, Node *n, double now)
+{
+    TimeSensorState *s = world_state(w, n);
+    if (!s || !n->values[s->enabled].u.b)
+        return;
+    if (!s->active) {
+        if (!running_at(n, s, now))
+            return;
+        s->active = true;
+        s->cycle_start = cycle_begin(n, s, now);
+        emit_bool(w, n, s->is_active, true);
+        emit_time(w, n, s->cycle_time, s->cycle_start);
+        emit_fraction(w, n, s, fraction_at(n, s, now));
+        emit_time(w, n, s->time, now);
+        return;
+    }
+    double start = fv(n, s->start_time), stop = fv(n, s->stop_time);
+    double end = INFINITY;
+    if (!n->values[s->loop].u.b)
+        end = s->cycle_start + fv(n, s->cycle_interval);
+    if (stop > start && stop < end)
+        end = stop;
+    if (now >= end) {
+        finish(w, n, s, end);
+        return;
+    }
+    double begin = cycle_begin(n, s, now);
+    if (begin > s->cycle_start) {
+        s->cycle_start = begin;
+        emit_time(w, n, s->cycle_time, begin);
+    }
+    emit_fraction(w, n, s, fraction_at(n, s, now));
+    emit_time(w, n, s->time, now);
+}
+
+static bool ts_event_in(World *w, Node *n, int field, const Value *v)
+{
+    TimeSensorState *s = world_state(w, n);
+    if (!s || !s->active)
+        return false; /* inactive: every exposedField takes its event */
+    double now = world_now(w);
+    if (field == s->start_time || field == s->cycle_interval)
+        return true; /* 6.50: ignored while active, no _changed */
+    if (field == s->stop_time) {
+        if (v->u.t <= fv(n, s->start_time))
+            return true; /* 4.6.9: ignored */
+        world_set_field(w, n, field, v);
+        if (v->u.t <= now)
+            finish(w, n, s, now); /* as if stopTime were now */
+        return true;
+    }
+    if (field == s->loop && !v->u.b) {
+        /* 4.6.9: runs to the end of the cycle it is in now */
+        s->cycle_start = cycle_begin(n, s, now);
+        return false;
+    }
+    if (field == s->enabled && !v->u.b) {
+        /* 6.50: send the outputs at now, isActive FALSE, then disable */
+        finish(w, n, s, now);
+        world_set_field(w, n, field, v);
+        return true;
+    }
+    return false;
+}
+
+const NodeBehaviour time_sensor_behaviour = {
+    .init = ts_init,
+    .destroy = ts_destroy,
+    .event_in = ts_event_in,
+    .tick = ts_tick,
+};

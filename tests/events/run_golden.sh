@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Golden event traces: for each NAME.wrl here, `vrml trace NAME.wrl ARGS`
+# (ARGS from NAME.args, plus --timeline NAME.timeline when there is one)
+# must print exactly NAME.expected, the trace worked out by hand from the
+# spec, and print it byte for byte the same on a second run.
+#   run_golden.sh VRML DIR
+set -u
+vrml=$1 dir=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0 fail=0
+for w in "$dir"/*.wrl; do
+  name=$(basename "$w" .wrl)
+  read -r -a args < "$dir/$name.args" || true
+  [ -f "$dir/$name.timeline" ] && args+=(--timeline "$dir/$name.timeline")
+  if ! "$vrml" trace "$w" "${args[@]}" > "$tmp/out" 2> "$tmp/err"; then
+    echo "FAIL $name: exit status $?"; cat "$tmp/err"; fail=$((fail + 1)); continue
+  fi
+  "$vrml" trace "$w" "${args[@]}" > "$tmp/again" 2>/dev/null
+  if ! diff -u "$dir/$name.expected" "$tmp/out" > "$tmp/diff"; then
+    echo "FAIL $name: trace differs from the expected one"; cat "$tmp/diff"; fail=$((fail + 1))
+  elif ! cmp -s "$tmp/out" "$tmp/again"; then
+    echo "FAIL $name: a second run printed other bytes"; fail=$((fail + 1))
+  else
+    pass=$((pass + 1))
+  fi
+done
+echo "golden traces: $pass passed, $fail failed"
+(( fail == 0 && pass > 0 ))

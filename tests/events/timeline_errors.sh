@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Timeline errors are reported as FILE:LINE: error: ..., exit 1, before
+# anything runs (no trace line is printed).
+#   timeline_errors.sh VRML DIR
+set -u
+vrml=$1 dir=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+world=$dir/scalar_light.wrl
+pass=0 fail=0
+check() { # timeline-text line message-fragment
+  printf '%b' "$1" > "$tmp/t.txt"
+  "$vrml" trace "$world" --until 1 --timeline "$tmp/t.txt" > "$tmp/out" 2> "$tmp/err"
+  rc=$?
+  if [ $rc = 1 ] && [ ! -s "$tmp/out" ] && grep -q "^$tmp/t.txt:$2: error: .*$3" "$tmp/err"; then
+    pass=$((pass + 1))
+  else
+    echo "FAIL: timeline '$1': exit $rc, stderr: $(cat "$tmp/err"), stdout: $(head -c 200 "$tmp/out")"
+    fail=$((fail + 1))
+  fi
+}
+check '0 set Nobody.intensity 1\n' 1 "unknown node 'Nobody'"
+check '# a comment\n0.5 set Lamp.intensity 1\n0.7 set Lamp.brightness 1\n' 3 "has no eventIn 'brightness'"
+check '0 set Lamp.intensity TRUE\n' 1 "expected SFFloat value"
+check '0 set Lamp.on 1\n' 1 "expected SFBool value"
+check '1 set Lamp.intensity 1\n0.5 set Lamp.intensity 0\n' 2 "goes backwards"
+check '1 set Clock.isActive TRUE\n' 1 "has no eventIn 'isActive'"
+check 'soon set Lamp.intensity 1\n' 1 "expected a time"
+check '1 jump Lamp.intensity 1\n' 1 "expected 'set' or 'snap'"
+echo "timeline errors: $pass passed, $fail failed"
+(( fail == 0 ))
