@@ -26,6 +26,7 @@ add_test(NAME openvrml_parser_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openvrml
          $<TARGET_FILE:vrml> ${CORPUS}/openvrml-tests)
 vrml_unit_test(test_numbers)
 vrml_unit_test(test_writer)
+vrml_unit_test(test_events)
 add_test(NAME worlds_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/worlds_check.sh
          $<TARGET_FILE:vrml> ${PROJECT_SOURCE_DIR}/worlds)
 add_test(NAME golden_traces COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/events/run_golden.sh
