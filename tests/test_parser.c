@@ -313,6 +313,12 @@ static void test_nesting_bound(void **state)
         p += sprintf(p, "Group { children ");
     strcpy(p, "\n");
     expect_error(text, 2, "nesting deeper than 200 levels");
+    /* PROTOs declared inside PROTO bodies count too */
+    p = text + sprintf(text, HDR);
+    for (size_t k = 0; k < depth; k++)
+        p += sprintf(p, "PROTO A [] { ");
+    strcpy(p, "\n");
+    expect_error(text, 2, "nesting deeper than 200 levels");
     free(text);
 }
 

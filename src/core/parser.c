@@ -165,6 +165,10 @@ static bool parse_statements(Parser *P, StatementList *out, bool in_body, const 
 
 static bool parse_proto(Parser *P, StatementList *out, const Token *kw)
 {
+    if (P->nesting >= PARSE_MAX_NESTING) {
+        parse_error(P, kw->line, kw->col, "nesting deeper than %d levels", PARSE_MAX_NESTING);
+        return false;
+    }
     Token nt;
     if (!expect_id(P, &nt, "a PROTO name"))
         return false;
@@ -211,7 +215,9 @@ static bool parse_proto(Parser *P, StatementList *out, const Token *kw)
     P->protos = &scope;
     P->proto = p;
     P->template_depth++;
+    P->nesting++;
     bool ok = parse_statements(P, &p->body, true, "PROTO body");
+    P->nesting--;
     P->template_depth--;
     P->defs = saved_defs;
     P->protos = saved_protos;

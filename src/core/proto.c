@@ -123,11 +123,30 @@ static int iface_index(const CopyCtx *c, int j)
     return c->impl_to_extern ? c->impl_to_extern[j] : j;
 }
 
+static Node *copy_node_inner(CopyCtx *c, const Node *t);
+
+/* The recursion (values in nodes in instances...) is bounded so that a
+ * deep nest of instances cannot overflow the stack. */
 static Node *copy_node(CopyCtx *c, const Node *t)
 {
     Node *n = map_get(&c->map, t);
     if (n)
         return n;
+    if (c->scene->copy_depth >= SCENE_MAX_COPY_DEPTH) {
+        char msg[160];
+        snprintf(msg, sizeof msg, "PROTO expansion nests nodes more than %d deep", SCENE_MAX_COPY_DEPTH);
+        fail(c, msg);
+        return NULL;
+    }
+    c->scene->copy_depth++;
+    n = copy_node_inner(c, t);
+    c->scene->copy_depth--;
+    return n;
+}
+
+static Node *copy_node_inner(CopyCtx *c, const Node *t)
+{
+    Node *n;
     if (++c->scene->expanded_nodes > SCENE_MAX_EXPANDED_NODES) {
         char msg[160];
         snprintf(msg, sizeof msg, "PROTO expansion makes more than %d nodes", SCENE_MAX_EXPANDED_NODES);

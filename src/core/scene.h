@@ -83,6 +83,7 @@ typedef struct ProtoDef {
 /* Bounds that keep bad input from exhausting the machine. */
 #define SCENE_MAX_PROTO_DEPTH 64          /* nested instance expansion */
 #define SCENE_MAX_EXPANDED_NODES 1000000  /* nodes made by expansion */
+#define SCENE_MAX_COPY_DEPTH 2000         /* nodes within nodes while copying */
 
 typedef struct Scene {
     const Registry *registry;
@@ -94,6 +95,7 @@ typedef struct Scene {
     Route **routes; size_t route_count, route_cap;
     struct Scene **externals; size_t external_count, external_cap;
     size_t expanded_nodes;
+    int copy_depth;             /* recursion of PROTO copying, bounded */
 } Scene;
 
 Scene *scene_new(const Registry *registry, const char *url);
