@@ -55,6 +55,10 @@ add_library(vrml_nodes STATIC
   src/nodes/time_sensor.c)
 target_link_libraries(vrml_nodes PUBLIC vrml_events)
 
+# The lighting model's CPU reference: pure math, no GL.
+add_library(vrml_render_math STATIC src/render/lighting.c)
+target_link_libraries(vrml_render_math PUBLIC m)
+
 add_executable(vrml src/app/main.c src/app/trace_cmd.c)
 target_link_libraries(vrml PRIVATE vrml_nodes)
 

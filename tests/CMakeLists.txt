@@ -35,3 +35,6 @@ add_test(NAME timeline_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/events/timelin
          $<TARGET_FILE:vrml> ${CMAKE_CURRENT_SOURCE_DIR}/events)
 add_test(NAME corpus_trace COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus_trace.sh
          $<TARGET_FILE:vrml> ${CORPUS} ${CORPUS_SECONDS}0)
+add_executable(test_lighting test_lighting.c)
+target_link_libraries(test_lighting PRIVATE vrml_render_math PkgConfig::CMOCKA)
+add_test(NAME test_lighting COMMAND test_lighting)
