@@ -38,3 +38,7 @@ add_test(NAME corpus_trace COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus_trace.sh
 add_executable(test_lighting test_lighting.c)
 target_link_libraries(test_lighting PRIVATE vrml_render_math PkgConfig::CMOCKA)
 add_test(NAME test_lighting COMMAND test_lighting)
+
+if(VRML_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -82,7 +82,9 @@ typedef struct ProtoDef {
 
 /* Bounds that keep bad input from exhausting the machine. */
 #define SCENE_MAX_PROTO_DEPTH 64          /* nested instance expansion */
+#ifndef SCENE_MAX_EXPANDED_NODES           /* the fuzz build sets less */
 #define SCENE_MAX_EXPANDED_NODES 1000000  /* nodes made by expansion */
+#endif
 #define SCENE_MAX_COPY_DEPTH 2000         /* nodes within nodes while copying */
 
 typedef struct Scene {

@@ -1,0 +1,52 @@
+# libFuzzer target for the parser and the canonical writer (fuzz_parser.c),
+# and the ctest that runs it for a bounded time (run_fuzz.sh).
+#
+# Added from tests/CMakeLists.txt when -DVRML_FUZZ=ON and the compiler is
+# clang (clang ships libFuzzer and the sanitizers), e.g.
+#   CC=clang-14 cmake -S . -B build-fuzz -DVRML_FUZZ=ON
+
+if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+  message(WARNING "VRML_FUZZ needs clang (libFuzzer); ${CMAKE_C_COMPILER_ID} has none: no fuzz targets")
+  return()
+endif()
+
+set(VRML_FUZZ_CORPUS "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH
+    "Folder whose .wrl/.wrz/.gz files seed the fuzzer (read only)")
+set(VRML_FUZZ_SECONDS 60 CACHE STRING "How long the fuzz_parser ctest fuzzes")
+
+# The library is compiled again, here, with the fuzzer's coverage
+# instrumentation and the sanitizers: the vrml_core / vrml_events /
+# vrml_nodes targets are built without them, and compile options do not
+# travel through target_link_libraries. Every source of those three
+# libraries' folders (src/core, src/events, src/nodes; not src/app or
+# src/render, which the parser does not use) is taken, so the list follows
+# the top level's as files are added.
+file(GLOB VRML_FUZZ_LIB_SOURCES CONFIGURE_DEPENDS
+     "${PROJECT_SOURCE_DIR}/src/core/*.c"
+     "${PROJECT_SOURCE_DIR}/src/events/*.c"
+     "${PROJECT_SOURCE_DIR}/src/nodes/*.c")
+set(VRML_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined
+    -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+
+add_executable(fuzz_parser
+  fuzz_parser.c
+  ${VRML_FUZZ_LIB_SOURCES})
+target_compile_options(fuzz_parser PRIVATE ${VRML_FUZZ_FLAGS})
+# A tenth of the expansion bound: an exploding PROTO then fails in well
+# under libFuzzer's 10 s timeout, even twice (the round trip) under ASan.
+target_compile_definitions(fuzz_parser PRIVATE SCENE_MAX_EXPANDED_NODES=100000)
+# --wrap=gzopen: the harness's gzopen fails, so EXTERNPROTO URLs in the
+# input cannot read files (see fuzz_parser.c).
+target_link_options(fuzz_parser PRIVATE ${VRML_FUZZ_FLAGS} -Wl,--wrap=gzopen)
+target_link_libraries(fuzz_parser PRIVATE ZLIB::ZLIB m)
+
+add_test(NAME fuzz_parser_60s
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh"
+          "$<TARGET_FILE:fuzz_parser>" "${VRML_FUZZ_CORPUS}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/vrml.dict" "${VRML_FUZZ_SECONDS}")
+# fuzzing time, plus loading the seeds and libFuzzer's own shutdown
+math(EXPR VRML_FUZZ_TEST_TIMEOUT "${VRML_FUZZ_SECONDS} + 120")
+set_tests_properties(fuzz_parser_60s PROPERTIES
+  TIMEOUT ${VRML_FUZZ_TEST_TIMEOUT}
+  SKIP_RETURN_CODE 125   # run_fuzz.sh: the corpus folder is missing
+  LABELS fuzz)
