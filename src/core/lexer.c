@@ -138,9 +138,15 @@ int lex_peek(Lexer *lx)
             return -1;
         char c = lx->buf[lx->pos];
         switch (c) {
-        case ' ': case '\t': case ',':
-            lx->pos++;
+        case ' ': case '\t': case ',': {
+            /* runs of blanks (indentation) in one tight loop */
+            const char *b = lx->buf;
+            size_t pos = lx->pos + 1, len = lx->len;
+            while (pos < len && (b[pos] == ' ' || b[pos] == '\t' || b[pos] == ','))
+                pos++;
+            lx->pos = pos;
             break;
+        }
         case '\n':
             lx->pos++;
             newline(lx);
@@ -390,22 +396,45 @@ void lex_error_expected(Lexer *lx, const char *what)
     lex_error_at(lx, t.line, t.col, "expected %s, found %s", what, found);
 }
 
-typedef size_t (*ScanFn)(const char *, size_t, void *, NumStatus *);
+typedef enum { NUM_FLOAT, NUM_DOUBLE, NUM_INT32 } NumKind;
 
-static bool lex_number(Lexer *lx, void *out, ScanFn scan, const char *what)
+/* The bytes a number may be scanned in. With more than LEX_TOKEN_MAX
+ * bytes buffered both ensure calls below would return at once, so the
+ * common case skips them. Otherwise: 64 bytes cover any ordinary number;
+ * if the 64th is not a delimiter the number may be long, so up to the
+ * token limit is made available. */
+static size_t number_window(Lexer *lx)
+{
+    size_t have = lx->len - lx->pos;
+    if (have > LEX_TOKEN_MAX)
+        return have;
+    have = ensure(lx, 64);
+    if (have < 64 || !is_delimiter(lx->buf[lx->pos + 63]))
+        have = ensure(lx, LEX_TOKEN_MAX + 1);
+    return have;
+}
+
+/* kind is a constant in each caller below, so the switch folds away
+ * once this is inlined: no indirect call per number. */
+static inline bool lex_number(Lexer *lx, void *out, NumKind kind, const char *what)
 {
     int c = lex_peek(lx);
     if (c < 0 || !((c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.')) {
         lex_error_expected(lx, what);
         return false;
     }
-    size_t have = ensure(lx, 64);
-    if (have < 64 || !is_delimiter(lx->buf[lx->pos + 63]))
-        have = ensure(lx, LEX_TOKEN_MAX + 1);
+    size_t have = number_window(lx);
+    const char *p = lx->buf + lx->pos;
     NumStatus st;
     int col = cur_col(lx);
-    size_t n = scan(lx->buf + lx->pos, have, out, &st);
-    if (n == 0 || !is_delimiter(n < have ? (unsigned char)lx->buf[lx->pos + n] : -1)) {
+    size_t n;
+    switch (kind) {
+    case NUM_FLOAT: n = scan_float(p, have, out, &st); break;
+    case NUM_DOUBLE: n = scan_double(p, have, out, &st); break;
+    default: n = scan_int32(p, have, out, &st); break;
+    }
+    /* '.' ends other tokens, never a number: "1.5" is no integer */
+    if (n == 0 || !is_delimiter(n < have ? (unsigned char)p[n] : -1) || (n < have && p[n] == '.')) {
         lex_error_expected(lx, what);
         return false;
     }
@@ -417,10 +446,6 @@ static bool lex_number(Lexer *lx, void *out, ScanFn scan, const char *what)
     return true;
 }
 
-static size_t scan_f(const char *p, size_t n, void *o, NumStatus *s) { return scan_float(p, n, o, s); }
-static size_t scan_d(const char *p, size_t n, void *o, NumStatus *s) { return scan_double(p, n, o, s); }
-static size_t scan_i(const char *p, size_t n, void *o, NumStatus *s) { return scan_int32(p, n, o, s); }
-
-bool lex_float(Lexer *lx, float *out, const char *what) { return lex_number(lx, out, scan_f, what); }
-bool lex_double(Lexer *lx, double *out, const char *what) { return lex_number(lx, out, scan_d, what); }
-bool lex_int32(Lexer *lx, int32_t *out, const char *what) { return lex_number(lx, out, scan_i, what); }
+bool lex_float(Lexer *lx, float *out, const char *what) { return lex_number(lx, out, NUM_FLOAT, what); }
+bool lex_double(Lexer *lx, double *out, const char *what) { return lex_number(lx, out, NUM_DOUBLE, what); }
+bool lex_int32(Lexer *lx, int32_t *out, const char *what) { return lex_number(lx, out, NUM_INT32, what); }

@@ -3,6 +3,8 @@
  * buffer into a growing array. */
 #include "parser_internal.h"
 
+#include "number_scan.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -182,15 +184,41 @@ static bool parse_sfnode(Parser *P, Node **out, unsigned allowed, const char *wh
     return parse_node_statement(P, &t, out) && check_kind(P, *out, allowed, where, line, col);
 }
 
+/* The element types of MF values of numbers, and the words for them in
+ * "expected ..." messages. */
+static bool is_number_type(ValueType et)
+{
+    switch (et) {
+    case VT_SFInt32: case VT_SFTime: case VT_SFFloat: case VT_SFColor:
+    case VT_SFRotation: case VT_SFVec2f: case VT_SFVec3f:
+        return true;
+    default:
+        return false;
+    }
+}
+
+static const char *number_what(ValueType et)
+{
+    switch (et) {
+    case VT_SFInt32: return "an integer (SFInt32)";
+    case VT_SFTime: return "a number (SFTime)";
+    case VT_SFFloat: return "a number (SFFloat)";
+    case VT_SFColor: return "a number (SFColor)";
+    case VT_SFRotation: return "a number (SFRotation)";
+    case VT_SFVec2f: return "a number (SFVec2f)";
+    default: return "a number (SFVec3f)";
+    }
+}
+
 /* One SF element of a non-node type into raw storage. */
 static bool parse_element(Parser *P, ValueType et, void *dst, bool *warned_axis)
 {
     switch (et) {
     case VT_SFBool: return parse_sfbool(P, dst);
-    case VT_SFInt32: return lex_int32(&P->lx, dst, "an integer (SFInt32)");
-    case VT_SFTime: return lex_double(&P->lx, dst, "a number (SFTime)");
+    case VT_SFInt32: return lex_int32(&P->lx, dst, number_what(et));
+    case VT_SFTime: return lex_double(&P->lx, dst, number_what(et));
     case VT_SFString: return parse_sfstring(P, dst);
-    case VT_SFFloat: return lex_float(&P->lx, dst, "a number (SFFloat)");
+    case VT_SFFloat: return lex_float(&P->lx, dst, number_what(et));
     case VT_SFVec2f: case VT_SFVec3f: case VT_SFColor: case VT_SFRotation: {
         float *f = dst;
         int line = 0, col = 0;
@@ -198,9 +226,7 @@ static bool parse_element(Parser *P, ValueType et, void *dst, bool *warned_axis)
             lex_peek(&P->lx);
             lex_position(&P->lx, &line, &col);
         }
-        const char *what = et == VT_SFColor ? "a number (SFColor)" :
-                           et == VT_SFRotation ? "a number (SFRotation)" :
-                           et == VT_SFVec2f ? "a number (SFVec2f)" : "a number (SFVec3f)";
+        const char *what = number_what(et);
         for (int k = 0; k < value_type_float_count(et); k++)
             if (!lex_float(&P->lx, &f[k], what))
                 return false;
@@ -213,6 +239,97 @@ static bool parse_element(Parser *P, ValueType et, void *dst, bool *warned_axis)
     }
 }
 
+/* The blanks that separate numbers on one line. Line ends, comments and
+ * the buffer's end are left to lex_peek, which keeps the line count. */
+static void skip_blanks(Lexer *lx)
+{
+    const char *b = lx->buf;
+    size_t pos = lx->pos, len = lx->len;
+    while (pos < len && (b[pos] == ' ' || b[pos] == ',' || b[pos] == '\t'))
+        pos++;
+    lx->pos = pos;
+}
+
+/* Bytes that end a number the usual way: blanks, controls, ',' and ']'
+ * are delimiters for the lexer, so a number followed by one is one
+ * lex_float would accept. Any other byte goes to lex_float for the full
+ * check. */
+static bool ends_number(char c)
+{
+    return (unsigned char)c <= ' ' || c == ',' || c == ']';
+}
+
+/* One number, scanned in place when that is sure to give what the lexer
+ * gives: with more than LEX_TOKEN_MAX bytes buffered lex_float scans the
+ * very same bytes (it only reads more input when fewer are left), so the
+ * value and the length agree. Otherwise, and for anything unusual (no
+ * number, out of range, an odd byte after it), the lexer's function reads
+ * it again from the same place and reports what is wrong as always. */
+static bool number_at(Lexer *lx, ValueType et, void *dst, const char *what)
+{
+    skip_blanks(lx);
+    size_t have = lx->len - lx->pos;
+    if (have > LEX_TOKEN_MAX) {
+        const char *p = lx->buf + lx->pos;
+        NumStatus st = NUM_RANGE;
+        size_t n;
+        switch (et) {
+        case VT_SFInt32: n = scan_int32(p, have, dst, &st); break;
+        case VT_SFTime: n = scan_double(p, have, dst, &st); break;
+        default: n = scan_float(p, have, dst, &st); break;
+        }
+        if (n > 0 && n < have && st == NUM_OK && ends_number(p[n])) {
+            lx->pos += n;
+            return true;
+        }
+    }
+    switch (et) {
+    case VT_SFInt32: return lex_int32(lx, dst, what);
+    case VT_SFTime: return lex_double(lx, dst, what);
+    default: return lex_float(lx, dst, what);
+    }
+}
+
+/* The elements of a bracketed MF value of numbers, after the '[': the hot
+ * loop of big worlds (coordinates, indices), one number_at per number
+ * instead of a token and a dispatch on the type. Same checks and
+ * messages as the general loop in parse_mf. */
+static bool parse_mf_numbers(Parser *P, ValueType et, Growing *g)
+{
+    Lexer *lx = &P->lx;
+    const char *what = number_what(et);
+    int per = et == VT_SFInt32 || et == VT_SFTime ? 1 : value_type_float_count(et);
+    size_t size = g->elem / (size_t)per;
+    bool warned_axis = false;
+    for (;;) {
+        skip_blanks(lx);
+        int c = lx->pos < lx->len ? (unsigned char)lx->buf[lx->pos] : -1;
+        if (c < 0 || c == '\n' || c == '\r' || c == '#')
+            c = lex_peek(lx);
+        if (c == ']') {
+            lx->pos++;
+            return true;
+        }
+        if (c < 0) {
+            if (!lx->failed)
+                lex_error_expected(lx, "']'");
+            return false;
+        }
+        if (!grow_one(g))
+            return oom(P);
+        char *dst = g->data + g->count * g->elem;
+        int line = 0, col = 0;
+        if (et == VT_SFRotation)
+            lex_position(lx, &line, &col);
+        for (int k = 0; k < per; k++)
+            if (!number_at(lx, et, dst + (size_t)k * size, what))
+                return false;
+        if (et == VT_SFRotation)
+            check_axis(P, (const float *)(void *)dst, line, col, &warned_axis);
+        g->count++;
+    }
+}
+
 static bool parse_mf(Parser *P, ValueType type, Value *v, unsigned allowed, const char *where)
 {
     ValueType et = value_type_element(type);
@@ -222,6 +339,12 @@ static bool parse_mf(Parser *P, ValueType type, Value *v, unsigned allowed, cons
     if (bracket) {
         Token t;
         lex_next(&P->lx, &t);
+        if (is_number_type(et)) {
+            if (!parse_mf_numbers(P, et, &g))
+                goto fail;
+            finish(&g, v);
+            return true;
+        }
     }
     for (;;) {
         if (bracket) {
