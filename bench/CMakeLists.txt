@@ -1,1 +1,8 @@
+# Benchmarks, run by hand (bench/run.sh), never by ctest: see RESULTS.md.
+add_executable(gen_worlds gen_worlds.c)
 
+add_executable(bench_parse bench_parse.c)
+target_link_libraries(bench_parse PRIVATE vrml_nodes)
+
+add_executable(bench_events bench_events.c)
+target_link_libraries(bench_events PRIVATE vrml_nodes)
