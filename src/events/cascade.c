@@ -94,6 +94,7 @@ void world_set_field(World *w, Node *n, int field, const Value *v)
         return;
     value_free(&n->values[field]);
     n->values[field] = copy;
+    n->changes++;
     world_emit(w, n, field, &n->values[field]);
 }
 
@@ -171,8 +172,10 @@ void world_tick(World *w)
         }
         value_free(&p->value);
     }
-    memmove(w->pending, w->pending + done, (w->npending - done) * sizeof *w->pending);
-    w->npending -= done;
+    if (done) {
+        memmove(w->pending, w->pending + done, (w->npending - done) * sizeof *w->pending);
+        w->npending -= done;
+    }
     /* 3-4. time-dependent nodes in creation order; each eventOut they
      *      emit runs its cascade before the next */
     for (size_t k = 0; k < w->ntimed; k++)

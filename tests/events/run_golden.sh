@@ -13,8 +13,10 @@ for w in "$dir"/*.wrl; do
   name=$(basename "$w" .wrl)
   read -r -a args < "$dir/$name.args" || true
   [ -f "$dir/$name.timeline" ] && args+=(--timeline "$dir/$name.timeline")
-  if ! "$vrml" trace "$w" "${args[@]}" > "$tmp/out" 2> "$tmp/err"; then
-    echo "FAIL $name: exit status $?"; cat "$tmp/err"; fail=$((fail + 1)); continue
+  "$vrml" trace "$w" "${args[@]}" > "$tmp/out" 2> "$tmp/err"
+  rc=$?
+  if [ $rc != 0 ] || [ -s "$tmp/err" ]; then
+    echo "FAIL $name: exit status $rc, or something on stderr:"; cat "$tmp/err"; fail=$((fail + 1)); continue
   fi
   "$vrml" trace "$w" "${args[@]}" > "$tmp/again" 2>/dev/null
   if ! diff -u "$dir/$name.expected" "$tmp/out" > "$tmp/diff"; then
