@@ -68,6 +68,8 @@ struct Node {
                                    default: never runs, only copied */
     Node *owner;                /* the PROTO instance whose copy this
                                    node is part of; NULL at file level */
+    uint32_t changes;           /* counts field changes by events, so
+                                   the renderer knows what to rebuild */
 };
 
 typedef struct ProtoDef {
