@@ -14,7 +14,7 @@ cmake --build build-ci -j"$jobs"
 
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DVRML_WERROR=ON -DVRML_SANITIZE=ON > /dev/null
 cmake --build build-asan -j"$jobs"
-(cd build-asan && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j"$jobs")
+(cd build-asan && ctest --output-on-failure -j"$jobs")
 
 CC=clang-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVRML_WERROR=ON -DVRML_FUZZ=ON > /dev/null
 cmake --build build-fuzz -j"$jobs"
