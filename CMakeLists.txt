@@ -52,15 +52,65 @@ add_library(vrml_nodes STATIC
   src/nodes/catalog.c
   src/nodes/grouping.c
   src/nodes/interpolators.c
-  src/nodes/time_sensor.c)
+  src/nodes/mesh.c
+  src/nodes/mesh_extrusion.c
+  src/nodes/mesh_faceset.c
+  src/nodes/mesh_grid.c
+  src/nodes/mesh_lines.c
+  src/nodes/mesh_primitives.c
+  src/nodes/time_sensor.c
+  src/nodes/triangulate.c)
 target_link_libraries(vrml_nodes PUBLIC vrml_events)
 
 # The lighting model's CPU reference: pure math, no GL.
 add_library(vrml_render_math STATIC src/render/lighting.c)
 target_link_libraries(vrml_render_math PUBLIC m)
 
-add_executable(vrml src/app/main.c src/app/trace_cmd.c)
+add_executable(vrml src/app/main.c src/app/options.c src/app/trace_cmd.c)
 target_link_libraries(vrml PRIVATE vrml_nodes)
+
+# Rendering. The GL loader is generated at build time by glad (Debian's
+# python3-glad works offline); OSMesa gives the headless context; the
+# OpenImageIO shim writes PNGs. `vrml snap` runs the vrml-snap program
+# beside it, so check/trace/print never load OSMesa or OpenImageIO
+# (DESIGN 7: OIIO alone costs ~0.4 s of process start).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_program(GLAD glad REQUIRED)
+set(GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
+add_custom_command(
+  OUTPUT ${GLAD_DIR}/src/gl.c ${GLAD_DIR}/include/glad/gl.h
+  COMMAND ${GLAD} --api gl:core=3.3 --out-path ${GLAD_DIR} --reproducible --quiet c
+  COMMENT "Generating the GL 3.3 core loader with glad")
+add_library(vrml_glad STATIC ${GLAD_DIR}/src/gl.c)
+target_include_directories(vrml_glad PUBLIC ${GLAD_DIR}/include)
+set_target_properties(vrml_glad PROPERTIES C_EXTENSIONS ON)
+target_compile_options(vrml_glad PRIVATE -w)
+
+enable_language(CXX)
+
+# SHA-256 (FIPS 180-4) for the pixel digests in snapshot logs; no deps.
+add_library(vrml_sha256 STATIC src/render/sha256.c)
+
+# The OpenImageIO shim (C API over C++17). Only vrml-snap links it.
+add_library(vrml_image STATIC src/render/image_io.cpp)
+set_target_properties(vrml_image PROPERTIES
+  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_link_libraries(vrml_image PRIVATE PkgConfig::OIIO)
+
+add_library(vrml_render STATIC
+  src/render/collect.c
+  src/render/context_osmesa.c
+  src/render/light_params.c
+  src/render/matrix.c
+  src/render/renderer.c
+  src/render/shaders.c
+  src/render/snapshot.c)
+target_link_libraries(vrml_render PUBLIC vrml_nodes vrml_render_math vrml_glad vrml_image vrml_sha256 PkgConfig::OSMESA)
+
+add_executable(vrml-snap src/app/snap_main.c src/app/options.c src/app/snap_cmd.c)
+target_link_libraries(vrml-snap PRIVATE vrml_render)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# The main job on the demo world: install, build, check and print it.
+# The main job on the demo world: install, build, check it, print the
+# start of its trace, and render it to a folder of PNGs plus the state
+# log (vrml snap, headless), then say where one of the images is.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
@@ -8,5 +10,10 @@ cmake --build build -j"$(nproc)"
 world=worlds/animated_lights.wrl
 echo "== vrml check $world"
 ./build/vrml check "$world" && echo "valid"
-echo "== vrml print $world"
-./build/vrml print "$world"
+echo "== vrml trace $world --until 0.2 --step 0.1"
+./build/vrml trace "$world" --until 0.2 --step 0.1
+echo "== vrml snap $world --every 0.5 --until 4 --out shots/"
+./build/vrml snap "$world" --every 0.5 --until 4 --out shots
+ls shots
+echo "== one of them: shots/0002.png (t = 1 s); its log line:"
+sed -n 3p shots/snapshots.jsonl | cut -c1-300

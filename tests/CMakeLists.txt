@@ -27,6 +27,7 @@ add_test(NAME openvrml_parser_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openvrml
 vrml_unit_test(test_numbers)
 vrml_unit_test(test_writer)
 vrml_unit_test(test_events)
+vrml_unit_test(test_mesh)
 add_test(NAME worlds_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/worlds_check.sh
          $<TARGET_FILE:vrml> ${PROJECT_SOURCE_DIR}/worlds)
 add_test(NAME golden_traces COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/events/run_golden.sh
@@ -38,6 +39,27 @@ add_test(NAME corpus_trace COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus_trace.sh
 add_executable(test_lighting test_lighting.c)
 target_link_libraries(test_lighting PRIVATE vrml_render_math PkgConfig::CMOCKA)
 add_test(NAME test_lighting COMMAND test_lighting)
+
+add_executable(test_sha256 test_sha256.c)
+target_link_libraries(test_sha256 PRIVATE vrml_sha256 PkgConfig::CMOCKA)
+add_test(NAME test_sha256 COMMAND test_sha256)
+add_executable(test_image_io test_image_io.c)
+target_link_libraries(test_image_io PRIVATE vrml_image PkgConfig::CMOCKA ZLIB::ZLIB)
+add_test(NAME test_image_io COMMAND test_image_io)
+
+# Render tests (OSMesa, headless). Mesa's own leaks are suppressed for
+# LeakSanitizer in the sanitizer build (render/lsan.supp).
+foreach(t test_render test_animated test_corpus_snap)
+  add_executable(${t} ${t}.c)
+  target_link_libraries(${t} PRIVATE vrml_render PkgConfig::CMOCKA)
+endforeach()
+add_test(NAME test_render COMMAND test_render)
+add_test(NAME test_animated COMMAND test_animated)
+add_test(NAME test_corpus_snap COMMAND test_corpus_snap ${CORPUS})
+add_test(NAME snap_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_determinism.sh
+         $<TARGET_FILE:vrml-snap> ${PROJECT_SOURCE_DIR}/worlds/animated_lights.wrl)
+set_tests_properties(test_render test_animated test_corpus_snap snap_determinism PROPERTIES
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/render/lsan.supp")
 
 if(VRML_FUZZ)
   add_subdirectory(fuzz)

@@ -5,5 +5,6 @@
 #include "../core/registry.h"
 
 int cmd_trace(const Registry *reg, int argc, char **argv);
+int cmd_snap(const Registry *reg, int argc, char **argv);
 
 #endif

@@ -1,3 +1,4 @@
+#define _POSIX_C_SOURCE 200809L /* readlink, execv */
 /* vrml: the command-line program.
  *   vrml check FILE   parse and validate; exit 0 if valid, 1 if not
  *   vrml print FILE   canonical VRML97 on stdout */
@@ -6,20 +7,49 @@
 #include "../nodes/catalog.h"
 #include "commands.h"
 
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 static int usage(FILE *out)
 {
     fputs("usage: vrml check FILE      parse and validate (exit 0 valid, 1 not)\n"
           "       vrml print FILE      write the world as canonical VRML97\n"
           "       vrml trace FILE [--until T] [--step S] [--start T0] [--timeline FILE]\n"
-          "                            run on a simulated clock, print delivered events\n", out);
+          "                            run on a simulated clock, print delivered events\n"
+          "       vrml snap FILE --out DIR [--at T,...] [--every S --until U] [--timeline FILE]\n"
+          "                            [--size WxH] [--viewpoint NAME] [--fields A.x,...] [--aa]\n"
+          "                            render headless images and a state log\n", out);
     return out == stdout ? 0 : 2;
+}
+
+/* `vrml snap` is the vrml-snap program beside this one, so that check,
+ * print and trace never load OSMesa and OpenImageIO. */
+static int run_snap(int argc, char **argv)
+{
+    char self[4096], path[4200];
+    ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    if (n <= 0) {
+        fprintf(stderr, "vrml snap: cannot find this program's folder\n");
+        return 2;
+    }
+    self[n] = '\0';
+    char *slash = strrchr(self, '/');
+    if (slash)
+        *slash = '\0';
+    snprintf(path, sizeof path, "%s/vrml-snap", self);
+    argv[1] = path;
+    execv(path, argv + 1);
+    fprintf(stderr, "vrml snap: cannot run %s: %s\n", path, strerror(errno));
+    (void)argc;
+    return 2;
 }
 
 int main(int argc, char **argv)
 {
+    if (argc >= 2 && strcmp(argv[1], "snap") == 0)
+        return run_snap(argc, argv);
     if (argc == 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0))
         return usage(stdout);
     bool trace = argc >= 2 && strcmp(argv[1], "trace") == 0;

@@ -4,6 +4,7 @@
  * T0 + k*step (by multiplication, never a running sum) up to --until,
  * plus the timeline's times. */
 #include "commands.h"
+#include "options.h"
 
 #include "../core/parser.h"
 #include "../events/timeline.h"
@@ -13,20 +14,6 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-
-static bool parse_number(const char *s, double *out)
-{
-    char *end;
-    errno = 0;
-    *out = strtod(s, &end);
-    return end != s && *end == '\0' && !errno && isfinite(*out);
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
 
 int cmd_trace(const Registry *reg, int argc, char **argv)
 {
@@ -43,7 +30,7 @@ int cmd_trace(const Registry *reg, int argc, char **argv)
             }
             if (!num) {
                 timeline_path = argv[++k];
-            } else if (!parse_number(argv[++k], num)) {
+            } else if (!option_number(argv[++k], num)) {
                 fprintf(stderr, "vrml trace: %s wants a number, found '%s'\n", a, argv[k]);
                 return 2;
             }
@@ -113,7 +100,7 @@ int cmd_trace(const Registry *reg, int argc, char **argv)
         if (!tl.items[k].snap)
             world_send(w, tl.items[k].node, tl.items[k].field, &tl.items[k].value, tl.items[k].t);
     }
-    qsort(times, ntimes, sizeof *times, cmp_double);
+    qsort(times, ntimes, sizeof *times, compare_doubles);
     static char buf[1 << 16];
     setvbuf(stdout, buf, _IOFBF, sizeof buf);
     world_set_trace(w, stdout);

@@ -1,0 +1,247 @@
+/* vrml snap WORLD [--at T,T...] [--every S --until U] [--timeline FILE]
+ *            [--size WxH] [--viewpoint NAME] [--fields A.x,B.y] [--aa]
+ *            --out DIR
+ * Headless (OSMesa) renders on the simulated clock: at each snapshot time
+ * the world runs to that time, then the frame is drawn from the current
+ * field values and written as DIR/NNNN.png plus a line of
+ * DIR/snapshots.jsonl. */
+#define _POSIX_C_SOURCE 200809L /* strtok_r, isatty, fileno */
+
+#include "commands.h"
+#include "options.h"
+
+#include "../core/parser.h"
+#include "../events/timeline.h"
+#include "../events/world.h"
+#include "../render/context.h"
+#include "../render/renderer.h"
+#include "../render/snapshot.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+typedef struct {
+    double *at;
+    size_t nat, cap;
+} Times;
+
+static bool add_time(Times *t, double v)
+{
+    if (t->nat == t->cap) {
+        size_t cap = t->cap ? t->cap * 2 : 16;
+        double *a = realloc(t->at, cap * sizeof *a);
+        if (!a)
+            return false;
+        t->at = a;
+        t->cap = cap;
+    }
+    t->at[t->nat++] = v;
+    return true;
+}
+
+static int usage(void)
+{
+    fputs("usage: vrml snap WORLD --out DIR [--at T,T...] [--every S --until U] [--timeline FILE]\n"
+          "                 [--size WxH] [--viewpoint NAME] [--fields A.x,B.y] [--aa]\n", stderr);
+    return 2;
+}
+
+int cmd_snap(const Registry *reg, int argc, char **argv)
+{
+    const char *path = NULL, *out_dir = NULL, *timeline_path = NULL, *viewpoint = NULL;
+    char *fields_arg = NULL;
+    double every = 0.0, until = NAN;
+    int width = 640, height = 480, ss = 1;
+    Times snaps = { 0 };
+    int rc = 2;
+    for (int k = 0; k < argc; k++) {
+        const char *a = argv[k];
+        bool takes = strcmp(a, "--at") == 0 || strcmp(a, "--every") == 0 || strcmp(a, "--until") == 0 ||
+                     strcmp(a, "--timeline") == 0 || strcmp(a, "--size") == 0 || strcmp(a, "--out") == 0 ||
+                     strcmp(a, "--viewpoint") == 0 || strcmp(a, "--fields") == 0;
+        if (takes && k + 1 >= argc) {
+            fprintf(stderr, "vrml snap: %s needs a value\n", a);
+            goto done;
+        }
+        if (strcmp(a, "--at") == 0) {
+            char *list = argv[++k], *save = NULL;
+            for (char *tok = strtok_r(list, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+                double t;
+                if (!option_number(tok, &t) || !add_time(&snaps, t)) {
+                    fprintf(stderr, "vrml snap: --at wants times, found '%s'\n", tok);
+                    goto done;
+                }
+            }
+        } else if (strcmp(a, "--every") == 0 || strcmp(a, "--until") == 0) {
+            double *dst = a[2] == 'e' ? &every : &until;
+            if (!option_number(argv[++k], dst)) {
+                fprintf(stderr, "vrml snap: %s wants a number, found '%s'\n", a, argv[k]);
+                goto done;
+            }
+        } else if (strcmp(a, "--size") == 0) {
+            if (sscanf(argv[++k], "%dx%d", &width, &height) != 2 || width < 1 || height < 1 ||
+                width > 8192 || height > 8192) {
+                fprintf(stderr, "vrml snap: --size wants WxH (1-8192), found '%s'\n", argv[k]);
+                goto done;
+            }
+        } else if (strcmp(a, "--timeline") == 0) {
+            timeline_path = argv[++k];
+        } else if (strcmp(a, "--out") == 0) {
+            out_dir = argv[++k];
+        } else if (strcmp(a, "--viewpoint") == 0) {
+            viewpoint = argv[++k];
+        } else if (strcmp(a, "--fields") == 0) {
+            fields_arg = argv[++k];
+        } else if (strcmp(a, "--aa") == 0) {
+            ss = 2;
+        } else if (a[0] == '-' && a[1]) {
+            fprintf(stderr, "vrml snap: unknown option '%s'\n", a);
+            goto done;
+        } else if (!path) {
+            path = a;
+        } else {
+            fprintf(stderr, "vrml snap: one world only\n");
+            goto done;
+        }
+    }
+    if (!path || !out_dir) {
+        rc = usage();
+        goto done;
+    }
+    if (every > 0.0) {
+        if (isnan(until)) {
+            fprintf(stderr, "vrml snap: --every needs --until\n");
+            goto done;
+        }
+        size_t count = (size_t)floor(until / every + 1e-9) + 1;
+        if (count > 100000) {
+            fprintf(stderr, "vrml snap: more than 100000 snapshots\n");
+            goto done;
+        }
+        for (size_t k = 0; k < count; k++)
+            add_time(&snaps, (double)k * every);
+    } else if (every < 0.0) {
+        fprintf(stderr, "vrml snap: --every must be > 0\n");
+        goto done;
+    }
+    rc = 1;
+    DiagList diags;
+    diag_init(&diags);
+    Scene *scene = vrml_parse_file(reg, path, &diags);
+    diag_print(&diags, stderr);
+    diag_free(&diags);
+    if (!scene)
+        goto done;
+    SimClock clock;
+    sim_clock_init(&clock, 0.0);
+    World *w = world_new(scene, &clock.base);
+    Timeline tl = { 0 };
+    OffscreenContext *ctx = NULL;
+    Renderer *r = NULL;
+    FILE *jsonl = NULL;
+    unsigned char *rgb = NULL;
+    double *ticks = NULL;
+    char **fields = NULL;
+    char err[1024];
+    if (!w) {
+        fprintf(stderr, "vrml snap: out of memory\n");
+        goto cleanup;
+    }
+    if (timeline_path) {
+        if (!timeline_load(timeline_path, w, &tl, &diags)) {
+            diag_print(&diags, stderr);
+            diag_free(&diags);
+            goto cleanup;
+        }
+        for (size_t k = 0; k < tl.count; k++) {
+            if (tl.items[k].snap)
+                add_time(&snaps, tl.items[k].t);
+            else
+                world_send(w, tl.items[k].node, tl.items[k].field, &tl.items[k].value, tl.items[k].t);
+        }
+    }
+    if (snaps.nat == 0) {
+        fprintf(stderr, "vrml snap: nothing to snap: give --at, --every with --until, or 'AT snap' lines\n");
+        goto cleanup;
+    }
+    qsort(snaps.at, snaps.nat, sizeof *snaps.at, compare_doubles);
+    if (fields_arg) {
+        size_t n = 1;
+        for (const char *p = fields_arg; *p; p++)
+            n += *p == ',';
+        fields = calloc(n + 1, sizeof *fields);
+        char *save = NULL;
+        size_t k = 0;
+        for (char *tok = strtok_r(fields_arg, ",", &save); tok && fields; tok = strtok_r(NULL, ",", &save))
+            fields[k++] = tok;
+    }
+    if (mkdir(out_dir, 0777) != 0 && errno != EEXIST) {
+        fprintf(stderr, "vrml snap: cannot make '%s': %s\n", out_dir, strerror(errno));
+        goto cleanup;
+    }
+    char jpath[4096];
+    snprintf(jpath, sizeof jpath, "%s/snapshots.jsonl", out_dir);
+    jsonl = fopen(jpath, "w");
+    if (!jsonl) {
+        fprintf(stderr, "vrml snap: cannot write '%s': %s\n", jpath, strerror(errno));
+        goto cleanup;
+    }
+    ctx = offscreen_new(width * ss, height * ss, err, sizeof err);
+    r = ctx ? renderer_new(err, sizeof err) : NULL;
+    rgb = malloc((size_t)width * (size_t)height * 3);
+    if (!ctx || !r || !rgb) {
+        fprintf(stderr, "vrml snap: %s\n", ctx && r ? "out of memory" : err);
+        goto cleanup;
+    }
+    /* every time the world must run at: the snapshots and the timeline */
+    size_t nticks = snaps.nat + tl.count;
+    ticks = malloc(nticks * sizeof *ticks);
+    if (!ticks)
+        goto cleanup;
+    memcpy(ticks, snaps.at, snaps.nat * sizeof *ticks);
+    for (size_t k = 0; k < tl.count; k++)
+        ticks[snaps.nat + k] = tl.items[k].t;
+    qsort(ticks, nticks, sizeof *ticks, compare_doubles);
+    SnapshotSink sink = { out_dir, jsonl, (const char *const *)fields };
+    bool progress = isatty(fileno(stderr)) && snaps.nat > 1;
+    size_t next = 0;
+    for (size_t k = 0; k < nticks; k++) {
+        if (k && ticks[k] == ticks[k - 1])
+            continue;
+        sim_clock_set(&clock, ticks[k]);
+        world_tick(w);
+        while (next < snaps.nat && snaps.at[next] == ticks[k]) {
+            if (!snapshot_take(r, ctx, &sink, (int)next, ticks[k], w, scene, viewpoint, width, height, ss,
+                               rgb, err, sizeof err)) {
+                fprintf(stderr, "vrml snap: %s\n", err);
+                goto cleanup;
+            }
+            next++;
+            if (progress)
+                fprintf(stderr, "\rsnapshot %zu of %zu", next, snaps.nat);
+        }
+    }
+    if (progress)
+        fputc('\n', stderr);
+    rc = 0;
+cleanup:
+    if (jsonl && fclose(jsonl) != 0 && rc == 0) {
+        fprintf(stderr, "vrml snap: error writing snapshots.jsonl\n");
+        rc = 1;
+    }
+    free(ticks);
+    free(rgb);
+    free(fields);
+    renderer_free(r);
+    offscreen_free(ctx);
+    timeline_free(&tl);
+    world_free(w);
+    scene_free(scene);
+done:
+    free(snaps.at);
+    return rc;
+}

@@ -1,0 +1,315 @@
+/* The scene walk that prepares a frame. See collect.h. */
+#include "collect.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+const Node *node_standing_for(const Node *n)
+{
+    for (int depth = 0; n && n->type->proto && depth <= SCENE_MAX_PROTO_DEPTH; depth++)
+        n = n->instance && n->instance->root_count ? n->instance->roots[0] : NULL;
+    return n && n->type->proto ? NULL : n;
+}
+
+const Value *node_field(const Node *n, const char *name)
+{
+    int k = node_type_field(n->type, name);
+    return k >= 0 ? &n->values[k] : NULL;
+}
+
+static bool is_type(const Node *n, const char *name) { return strcmp(n->type->name, name) == 0; }
+
+static bool grow(void **items, size_t *cap, size_t need, size_t size)
+{
+    if (need <= *cap)
+        return true;
+    size_t c = *cap ? *cap * 2 : 64;
+    while (c < need)
+        c *= 2;
+    void *p = realloc(*items, c * size);
+    if (!p)
+        return false;
+    *items = p;
+    *cap = c;
+    return true;
+}
+
+/* 6.52: P' = T C R SR S -SR -C P */
+static void transform_matrix(const Node *n, Mat4 *m)
+{
+    const float *t = node_field(n, "translation")->u.v, *c = node_field(n, "center")->u.v;
+    const float *r = node_field(n, "rotation")->u.v, *s = node_field(n, "scale")->u.v;
+    const float *so = node_field(n, "scaleOrientation")->u.v;
+    mat4_translate(m, t[0], t[1], t[2]);
+    mat4_translate(m, c[0], c[1], c[2]);
+    mat4_rotate(m, r[0], r[1], r[2], r[3]);
+    mat4_rotate(m, so[0], so[1], so[2], so[3]);
+    mat4_scale(m, s[0], s[1], s[2]);
+    mat4_rotate(m, so[0], so[1], so[2], -so[3]);
+    mat4_translate(m, -c[0], -c[1], -c[2]);
+}
+
+typedef struct {
+    Frame *f;
+    const char *viewpoint_name;
+    bool viewer_known;  /* pass 2: eye is set, LOD and Billboard work */
+    bool ok;
+    size_t *stack;      /* directional lights in scope */
+    size_t depth, stack_cap;
+    int nesting;
+} Walk;
+
+static void bind_first(const Node *n, const Mat4 *m, const Node **slot, Mat4 *model)
+{
+    if (!*slot) {
+        *slot = n;
+        if (model)
+            *model = *m;
+    }
+}
+
+static void walk_node(Walk *w, const Node *n, const Mat4 *m);
+
+static void walk_children(Walk *w, const Value *children, const Mat4 *m)
+{
+    if (!children || children->type != VT_MFNode)
+        return;
+    Node *const *kids = children->u.mf.data;
+    size_t saved = w->depth;
+    /* 4.6.6: the group's DirectionalLights light all of its subtree */
+    for (size_t k = 0; k < children->u.mf.count && w->viewer_known; k++) {
+        const Node *c = node_standing_for(kids[k]);
+        if (!c || !is_type(c, "DirectionalLight"))
+            continue;
+        Frame *f = w->f;
+        if (!grow((void **)&f->lights, &f->lights_cap, f->nlights + 1, sizeof *f->lights) ||
+            !grow((void **)&w->stack, &w->stack_cap, w->depth + 1, sizeof *w->stack)) {
+            w->ok = false;
+            return;
+        }
+        f->lights[f->nlights] = (LightItem){ c, *m };
+        w->stack[w->depth++] = f->nlights++;
+    }
+    for (size_t k = 0; k < children->u.mf.count; k++)
+        walk_node(w, kids[k], m);
+    w->depth = saved;
+}
+
+static void walk_shape(Walk *w, const Node *n, const Mat4 *m)
+{
+    const Value *g = node_field(n, "geometry"), *a = node_field(n, "appearance");
+    const Node *geometry = g->u.node ? node_standing_for(g->u.node) : NULL;
+    if (!geometry || !w->viewer_known)
+        return;
+    Frame *f = w->f;
+    if (!grow((void **)&f->items, &f->cap, f->count + 1, sizeof *f->items) ||
+        !grow((void **)&f->scope_ids, &f->scope_cap, f->nscope + w->depth, sizeof *f->scope_ids)) {
+        w->ok = false;
+        return;
+    }
+    DrawItem *d = &f->items[f->count++];
+    d->shape = n;
+    d->geometry = geometry;
+    d->appearance = a->u.node ? node_standing_for(a->u.node) : NULL;
+    if (d->appearance && strcmp(d->appearance->type->name, "Appearance") != 0)
+        d->appearance = NULL; /* a wrong kind of node there: a load warning */
+    d->model = *m;
+    d->scope_first = f->nscope;
+    d->scope_count = w->depth;
+    if (w->depth)
+        memcpy(f->scope_ids + f->nscope, w->stack, w->depth * sizeof *w->stack);
+    f->nscope += w->depth;
+}
+
+/* 6.26: the level whose range interval holds the viewer's distance. */
+static const Node *lod_level(Walk *w, const Node *n, const Mat4 *m)
+{
+    const Value *levels = node_field(n, "level"), *range = node_field(n, "range");
+    size_t count = levels->u.mf.count;
+    if (!count)
+        return NULL;
+    double c[3] = { node_field(n, "center")->u.v[0], node_field(n, "center")->u.v[1],
+                    node_field(n, "center")->u.v[2] }, wc[3];
+    mat4_point(m, c, wc);
+    double d = sqrt((wc[0] - w->f->eye[0]) * (wc[0] - w->f->eye[0]) +
+                    (wc[1] - w->f->eye[1]) * (wc[1] - w->f->eye[1]) +
+                    (wc[2] - w->f->eye[2]) * (wc[2] - w->f->eye[2]));
+    const float *r = range->u.mf.data;
+    size_t k = 0;
+    while (k < range->u.mf.count && d >= r[k])
+        k++;
+    if (k >= count)
+        k = count - 1;
+    return ((Node *const *)levels->u.mf.data)[k];
+}
+
+/* 6.6: rotate about axisOfRotation so that local +Z points as near to the
+ * viewer as it can; axis 0 0 0 turns Z to the viewer and Y to the
+ * viewer's up. */
+static void billboard_matrix(Walk *w, const Node *n, Mat4 *m)
+{
+    Mat4 inv;
+    if (!mat4_invert(m, &inv))
+        return;
+    double e[3];
+    mat4_point(&inv, w->f->eye, e);
+    const float *ax = node_field(n, "axisOfRotation")->u.v;
+    double a[3] = { ax[0], ax[1], ax[2] }, al = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    if (al == 0.0) {
+        /* viewer-aligned: the viewer's axes in local coordinates */
+        Mat4 vinv, local;
+        if (!mat4_invert(&w->f->view, &vinv))
+            return;
+        mat4_mul(&inv, &vinv, &local);
+        double z[3] = { 0, 0, 1 }, y[3] = { 0, 1, 0 }, lz[3], ly[3];
+        mat4_vector(&local, z, lz);
+        mat4_vector(&local, y, ly);
+        double lzl = sqrt(lz[0] * lz[0] + lz[1] * lz[1] + lz[2] * lz[2]);
+        double lyl = sqrt(ly[0] * ly[0] + ly[1] * ly[1] + ly[2] * ly[2]);
+        if (lzl == 0.0 || lyl == 0.0)
+            return;
+        for (int k = 0; k < 3; k++)
+            lz[k] /= lzl, ly[k] /= lyl;
+        double lx[3] = { ly[1] * lz[2] - ly[2] * lz[1], ly[2] * lz[0] - ly[0] * lz[2], ly[0] * lz[1] - ly[1] * lz[0] };
+        Mat4 r;
+        mat4_identity(&r);
+        for (int k = 0; k < 3; k++) {
+            r.m[k] = lx[k];
+            r.m[4 + k] = ly[k];
+            r.m[8 + k] = lz[k];
+        }
+        mat4_mul(m, &r, m);
+        return;
+    }
+    for (int k = 0; k < 3; k++)
+        a[k] /= al;
+    /* project the eye direction and +Z onto the plane normal to the axis */
+    double ed = e[0] * a[0] + e[1] * a[1] + e[2] * a[2];
+    double pe[3] = { e[0] - ed * a[0], e[1] - ed * a[1], e[2] - ed * a[2] };
+    double pz[3] = { -a[2] * a[0], -a[2] * a[1], 1.0 - a[2] * a[2] };
+    double le = sqrt(pe[0] * pe[0] + pe[1] * pe[1] + pe[2] * pe[2]);
+    double lz = sqrt(pz[0] * pz[0] + pz[1] * pz[1] + pz[2] * pz[2]);
+    if (le < 1e-12 || lz < 1e-12)
+        return; /* viewer on the axis, or the axis is Z: undefined, no turn */
+    double cosang = (pe[0] * pz[0] + pe[1] * pz[1] + pe[2] * pz[2]) / (le * lz);
+    double cr[3] = { pz[1] * pe[2] - pz[2] * pe[1], pz[2] * pe[0] - pz[0] * pe[2], pz[0] * pe[1] - pz[1] * pe[0] };
+    double sinang = (cr[0] * a[0] + cr[1] * a[1] + cr[2] * a[2]) / (le * lz);
+    mat4_rotate(m, a[0], a[1], a[2], atan2(sinang, cosang));
+}
+
+static void walk_node(Walk *w, const Node *raw, const Mat4 *parent)
+{
+    const Node *n = node_standing_for(raw);
+    if (!n || !w->ok || w->nesting > 1000)
+        return;
+    w->nesting++;
+    Mat4 m = *parent;
+    Frame *f = w->f;
+    if (is_type(n, "Transform")) {
+        transform_matrix(n, &m);
+        walk_children(w, node_field(n, "children"), &m);
+    } else if (is_type(n, "Group") || is_type(n, "Anchor") || is_type(n, "Collision")) {
+        walk_children(w, node_field(n, "children"), &m);
+    } else if (is_type(n, "Billboard")) {
+        if (w->viewer_known)
+            billboard_matrix(w, n, &m);
+        walk_children(w, node_field(n, "children"), &m);
+    } else if (is_type(n, "Switch")) {
+        const Value *choice = node_field(n, "choice");
+        int32_t which = node_field(n, "whichChoice")->u.i;
+        if (which >= 0 && (size_t)which < choice->u.mf.count)
+            walk_node(w, ((Node *const *)choice->u.mf.data)[which], &m);
+    } else if (is_type(n, "LOD")) {
+        if (w->viewer_known) {
+            const Node *level = lod_level(w, n, &m);
+            if (level)
+                walk_node(w, level, &m);
+        } else {
+            /* bindables may sit in any level: look in all of them */
+            walk_children(w, node_field(n, "level"), &m);
+        }
+    } else if (is_type(n, "Shape")) {
+        walk_shape(w, n, &m);
+    } else if (is_type(n, "PointLight") || is_type(n, "SpotLight")) {
+        if (w->viewer_known) {
+            if (!grow((void **)&f->lights, &f->lights_cap, f->nlights + 1, sizeof *f->lights))
+                w->ok = false;
+            else
+                f->lights[f->nlights++] = (LightItem){ n, m };
+        }
+    } else if (is_type(n, "Viewpoint")) {
+        const char *want = w->viewpoint_name;
+        if (!w->viewer_known && (!want || (n->name && strcmp(n->name, want) == 0)))
+            bind_first(n, &m, &f->viewpoint, &f->viewpoint_model);
+    } else if (is_type(n, "NavigationInfo")) {
+        bind_first(n, &m, &f->navigation, NULL);
+    } else if (is_type(n, "Background")) {
+        bind_first(n, &m, &f->background, &f->background_model);
+    } else if (is_type(n, "Fog")) {
+        bind_first(n, &m, &f->fog, &f->fog_model);
+    }
+    w->nesting--;
+}
+
+/* The viewer: the Viewpoint's position and orientation in its coordinate
+ * system (6.53), or the default view from (0, 0, 10) down -Z. */
+static void place_viewer(Frame *f)
+{
+    Mat4 cam;
+    mat4_identity(&cam);
+    if (f->viewpoint) {
+        const float *p = node_field(f->viewpoint, "position")->u.v;
+        const float *o = node_field(f->viewpoint, "orientation")->u.v;
+        cam = f->viewpoint_model;
+        mat4_translate(&cam, p[0], p[1], p[2]);
+        mat4_rotate(&cam, o[0], o[1], o[2], o[3]);
+    } else {
+        mat4_translate(&cam, 0, 0, 10);
+    }
+    double origin[3] = { 0, 0, 0 };
+    mat4_point(&cam, origin, f->eye);
+    if (!mat4_invert(&cam, &f->view))
+        mat4_identity(&f->view);
+}
+
+/* The file's top level is one group: its DirectionalLights light every
+ * root node (4.6.6). */
+static void walk_all(Walk *w, const Scene *s)
+{
+    Mat4 id;
+    mat4_identity(&id);
+    Node **roots = malloc((s->statements.count ? s->statements.count : 1) * sizeof *roots);
+    if (!roots) {
+        w->ok = false;
+        return;
+    }
+    Value top;
+    value_init(&top, VT_MFNode);
+    for (size_t k = 0; k < s->statements.count; k++)
+        if (s->statements.items[k].kind == ST_NODE)
+            roots[top.u.mf.count++] = s->statements.items[k].u.node;
+    top.u.mf.data = roots;
+    walk_children(w, &top, &id);
+    free(roots);
+}
+
+bool frame_collect(const Scene *s, const char *viewpoint_name, Frame *frame)
+{
+    memset(frame, 0, sizeof *frame);
+    Walk w = { .f = frame, .viewpoint_name = viewpoint_name, .ok = true };
+    walk_all(&w, s); /* pass 1: the bound nodes */
+    place_viewer(frame);
+    w.viewer_known = true;
+    walk_all(&w, s); /* pass 2: what is drawn, and lights */
+    free(w.stack);
+    return w.ok;
+}
+
+void frame_free(Frame *frame)
+{
+    free(frame->items);
+    free(frame->lights);
+    free(frame->scope_ids);
+    memset(frame, 0, sizeof *frame);
+}

@@ -1,0 +1,56 @@
+/* What a frame shows, read from the scene's current field values: the
+ * shapes with their world transforms and the lights in their scope, the
+ * bound Viewpoint, NavigationInfo, Background and Fog (4.6.10: the first
+ * of each in the file, or the Viewpoint named), and every light.
+ *
+ * Scoping (4.6.6): a DirectionalLight lights its parent group's subtree;
+ * PointLight and SpotLight light everything within their radius. Switch
+ * draws its chosen child, LOD the level for the viewer's distance,
+ * Billboard turns its children to face the viewer, a PROTO instance draws
+ * its first body node (4.8.3). */
+#ifndef VRML_COLLECT_H
+#define VRML_COLLECT_H
+
+#include "../core/scene.h"
+#include "matrix.h"
+
+#include <stddef.h>
+
+typedef struct {
+    const Node *node;    /* DirectionalLight, PointLight or SpotLight */
+    Mat4 model;          /* its coordinate system -> world */
+} LightItem;
+
+typedef struct {
+    const Node *shape, *geometry, *appearance; /* appearance may be NULL */
+    Mat4 model;
+    size_t scope_first, scope_count;  /* directional lights in scope:
+                                         scope_ids[first .. first+count) */
+} DrawItem;
+
+typedef struct {
+    DrawItem *items;
+    size_t count, cap;
+    LightItem *lights;   /* every light that is on the drawn paths */
+    size_t nlights, lights_cap;
+    size_t *scope_ids;   /* indices into lights */
+    size_t nscope, scope_cap;
+    const Node *viewpoint, *navigation, *background, *fog;
+    Mat4 viewpoint_model, background_model, fog_model;
+    double eye[3];       /* world position of the viewer */
+    Mat4 view;           /* world -> eye */
+} Frame;
+
+/* Fills frame; viewpoint_name selects a Viewpoint by DEF name (NULL: the
+ * first). Returns false when out of memory. */
+bool frame_collect(const Scene *s, const char *viewpoint_name, Frame *frame);
+void frame_free(Frame *frame);
+
+/* The node that stands for n: the first body node of a PROTO instance,
+ * followed through nested instances; n itself otherwise. */
+const Node *node_standing_for(const Node *n);
+
+/* Field access by name, for readability in the renderer. */
+const Value *node_field(const Node *n, const char *name);
+
+#endif

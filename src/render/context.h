@@ -1,0 +1,17 @@
+/* A headless GL 3.3 core context: a standalone OSMesa context (not GLFW's
+ * OSMesa mode, which needs X) rendering into memory we own. */
+#ifndef VRML_CONTEXT_H
+#define VRML_CONTEXT_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+typedef struct OffscreenContext OffscreenContext;
+
+/* Creates the context, makes it current and loads the GL functions. */
+OffscreenContext *offscreen_new(int width, int height, char *err, size_t errn);
+void offscreen_free(OffscreenContext *c);
+/* After glFinish: the RGBA pixels, rows bottom to top (GL's order). */
+const unsigned char *offscreen_pixels(const OffscreenContext *c);
+
+#endif

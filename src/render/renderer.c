@@ -1,0 +1,654 @@
+/* The renderer: shader programs, the mesh cache, uniforms per shape. */
+#include "renderer.h"
+
+#include "../nodes/mesh.h"
+#include "gl.h"
+#include "light_params.h"
+#include "shaders.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* A mesh on the GPU, for one geometry node. */
+typedef struct {
+    const Node *geometry;
+    uint32_t signature;   /* changes of the node and the nodes it uses */
+    bool used;            /* drawn this frame (others are dropped) */
+    GLuint vao, buffers[5];
+    GLsizei index_count;
+    MeshPrimitive primitive;
+    bool solid, has_colors, has_normals;
+    float bbox_min[3], bbox_max[3];
+} GpuMesh;
+
+typedef struct {
+    const Node *texture;
+    uint32_t signature;
+    bool used;
+    GLuint id;
+    int components;
+} GpuTexture;
+
+struct Renderer {
+    GLuint shape_program, background_program, empty_vao;
+    GpuMesh *meshes;
+    size_t nmeshes, meshes_cap;
+    GpuTexture *textures;
+    size_t ntextures, textures_cap;
+};
+
+static GLuint compile(GLenum kind, const char *src, char *err, size_t errn)
+{
+    GLuint s = glCreateShader(kind);
+    glShaderSource(s, 1, &src, NULL);
+    glCompileShader(s);
+    GLint ok = 0;
+    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[1024];
+        glGetShaderInfoLog(s, sizeof log, NULL, log);
+        snprintf(err, errn, "shader does not compile: %s", log);
+        glDeleteShader(s);
+        return 0;
+    }
+    return s;
+}
+
+static GLuint link_program(const char *vs, const char *fs, char *err, size_t errn)
+{
+    GLuint v = compile(GL_VERTEX_SHADER, vs, err, errn);
+    GLuint f = v ? compile(GL_FRAGMENT_SHADER, fs, err, errn) : 0;
+    if (!f) {
+        glDeleteShader(v);
+        return 0;
+    }
+    GLuint p = glCreateProgram();
+    glAttachShader(p, v);
+    glAttachShader(p, f);
+    glLinkProgram(p);
+    glDeleteShader(v);
+    glDeleteShader(f);
+    GLint ok = 0;
+    glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[1024];
+        glGetProgramInfoLog(p, sizeof log, NULL, log);
+        snprintf(err, errn, "shaders do not link: %s", log);
+        glDeleteProgram(p);
+        return 0;
+    }
+    return p;
+}
+
+Renderer *renderer_new(char *err, size_t errn)
+{
+    Renderer *r = calloc(1, sizeof *r);
+    if (!r) {
+        snprintf(err, errn, "out of memory");
+        return NULL;
+    }
+    r->shape_program = link_program(shape_vertex_shader, shape_fragment_shader, err, errn);
+    r->background_program = r->shape_program
+        ? link_program(background_vertex_shader, background_fragment_shader, err, errn) : 0;
+    if (!r->background_program) {
+        renderer_free(r);
+        return NULL;
+    }
+    glGenVertexArrays(1, &r->empty_vao);
+    return r;
+}
+
+static void drop_mesh(GpuMesh *m)
+{
+    glDeleteVertexArrays(1, &m->vao);
+    glDeleteBuffers(5, m->buffers);
+}
+
+void renderer_free(Renderer *r)
+{
+    if (!r)
+        return;
+    for (size_t k = 0; k < r->nmeshes; k++)
+        drop_mesh(&r->meshes[k]);
+    for (size_t k = 0; k < r->ntextures; k++)
+        glDeleteTextures(1, &r->textures[k].id);
+    free(r->meshes);
+    free(r->textures);
+    if (r->shape_program)
+        glDeleteProgram(r->shape_program);
+    if (r->background_program)
+        glDeleteProgram(r->background_program);
+    if (r->empty_vao)
+        glDeleteVertexArrays(1, &r->empty_vao);
+    free(r);
+}
+
+/* The node in field `name` when it is of type `type`: a node of another
+ * kind there is only a warning at load time (a Box as a material), and
+ * then it is as if the field were NULL. */
+static const Node *typed_node(const Node *n, const char *name, const char *type)
+{
+    const Value *v = node_field(n, name);
+    const Node *c = v && v->type == VT_SFNode && v->u.node ? node_standing_for(v->u.node) : NULL;
+    return c && strcmp(c->type->name, type) == 0 ? c : NULL;
+}
+
+static const Node *field_node(const Node *n, const char *name)
+{
+    const Value *v = node_field(n, name);
+    return v && v->type == VT_SFNode && v->u.node ? node_standing_for(v->u.node) : NULL;
+}
+
+/* What a mesh depends on: the geometry and its coord/normal/color/texCoord
+ * nodes (their change counters add up to a signature). */
+static uint32_t geometry_signature(const Node *g)
+{
+    uint32_t s = g->changes * 2654435761u;
+    static const char *const parts[] = { "coord", "normal", "color", "texCoord" };
+    for (int k = 0; k < 4; k++) {
+        const Node *p = field_node(g, parts[k]);
+        if (p)
+            s += (p->changes + 1u) * (uint32_t)(k + 3) * 40503u + (uint32_t)(uintptr_t)p->id;
+    }
+    return s;
+}
+
+static GpuMesh *mesh_for(Renderer *r, const Node *g)
+{
+    uint32_t sig = geometry_signature(g);
+    GpuMesh *slot = NULL;
+    for (size_t k = 0; k < r->nmeshes; k++)
+        if (r->meshes[k].geometry == g) {
+            slot = &r->meshes[k];
+            break;
+        }
+    if (slot && slot->signature == sig) {
+        slot->used = true;
+        return slot;
+    }
+    Mesh m;
+    if (!mesh_build(g, &m))
+        return NULL;
+    if (!slot) {
+        if (r->nmeshes == r->meshes_cap) {
+            size_t cap = r->meshes_cap ? r->meshes_cap * 2 : 64;
+            GpuMesh *a = realloc(r->meshes, cap * sizeof *a);
+            if (!a) {
+                mesh_free(&m);
+                return NULL;
+            }
+            r->meshes = a;
+            r->meshes_cap = cap;
+        }
+        slot = &r->meshes[r->nmeshes++];
+    } else {
+        drop_mesh(slot);
+    }
+    memset(slot, 0, sizeof *slot);
+    slot->geometry = g;
+    slot->signature = sig;
+    slot->used = true;
+    slot->primitive = m.primitive;
+    slot->solid = m.solid;
+    slot->index_count = (GLsizei)m.index_count;
+    slot->has_colors = m.colors != NULL;
+    slot->has_normals = m.normals != NULL;
+    memcpy(slot->bbox_min, m.bbox_min, sizeof slot->bbox_min);
+    memcpy(slot->bbox_max, m.bbox_max, sizeof slot->bbox_max);
+    glGenVertexArrays(1, &slot->vao);
+    glBindVertexArray(slot->vao);
+    glGenBuffers(5, slot->buffers);
+    const float *arrays[4] = { m.positions, m.normals, m.colors, m.texcoords };
+    const int widths[4] = { 3, 3, 3, 2 };
+    for (int a = 0; a < 4; a++) {
+        if (!arrays[a]) {
+            glDisableVertexAttribArray((GLuint)a);
+            continue;
+        }
+        glBindBuffer(GL_ARRAY_BUFFER, slot->buffers[a]);
+        glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(m.vertex_count * (size_t)widths[a] * sizeof(float)),
+                     arrays[a], GL_STATIC_DRAW);
+        glVertexAttribPointer((GLuint)a, widths[a], GL_FLOAT, GL_FALSE, 0, NULL);
+        glEnableVertexAttribArray((GLuint)a);
+    }
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, slot->buffers[4]);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(m.index_count * sizeof(uint32_t)), m.indices,
+                 GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    mesh_free(&m);
+    return slot;
+}
+
+/* 6.33 PixelTexture: the SFImage as a texture, rows bottom to top. */
+static GpuTexture *texture_for(Renderer *r, const Node *t)
+{
+    if (strcmp(t->type->name, "PixelTexture") != 0)
+        return NULL; /* ImageTexture, MovieTexture: the texture issue */
+    const Image *img = &node_field(t, "image")->u.img;
+    if (img->width <= 0 || img->height <= 0 || img->components < 1)
+        return NULL;
+    uint32_t sig = t->changes;
+    for (size_t k = 0; k < r->ntextures; k++)
+        if (r->textures[k].texture == t) {
+            if (r->textures[k].signature == sig) {
+                r->textures[k].used = true;
+                return &r->textures[k];
+            }
+            glDeleteTextures(1, &r->textures[k].id);
+            r->textures[k] = r->textures[--r->ntextures];
+            break;
+        }
+    if (r->ntextures == r->textures_cap) {
+        size_t cap = r->textures_cap ? r->textures_cap * 2 : 16;
+        GpuTexture *a = realloc(r->textures, cap * sizeof *a);
+        if (!a)
+            return NULL;
+        r->textures = a;
+        r->textures_cap = cap;
+    }
+    size_t n = (size_t)img->width * (size_t)img->height;
+    unsigned char *rgba = malloc(n * 4);
+    if (!rgba)
+        return NULL;
+    int c = img->components;
+    for (size_t k = 0; k < n; k++) {
+        uint32_t p = img->pixels[k];
+        unsigned char b[4] = { 0, 0, 0, 0 };
+        for (int j = 0; j < c; j++)
+            b[j] = (unsigned char)(p >> (8 * (c - 1 - j))); /* 5.5: high byte first */
+        unsigned char *o = rgba + 4 * k;
+        if (c <= 2) {
+            o[0] = o[1] = o[2] = b[0];
+            o[3] = c == 2 ? b[1] : 255;
+        } else {
+            o[0] = b[0], o[1] = b[1], o[2] = b[2];
+            o[3] = c == 4 ? b[3] : 255;
+        }
+    }
+    GpuTexture *g = &r->textures[r->ntextures++];
+    g->texture = t;
+    g->signature = sig;
+    g->used = true;
+    g->components = c;
+    glGenTextures(1, &g->id);
+    glBindTexture(GL_TEXTURE_2D, g->id);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, img->width, img->height, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    free(rgba);
+    bool rs = node_field(t, "repeatS")->u.b, rt = node_field(t, "repeatT")->u.b;
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, rs ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, rt ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    return g;
+}
+
+bool renderer_headlight_on(const Frame *f)
+{
+    return f->navigation ? node_field(f->navigation, "headlight")->u.b : true;
+}
+
+double renderer_vertical_fov(const Frame *f, int width, int height)
+{
+    double fov = f->viewpoint ? node_field(f->viewpoint, "fieldOfView")->u.f : 0.785398;
+    if (!(fov > 0.0 && fov < 3.14159))
+        fov = 0.785398;
+    if (width >= height)
+        return fov;
+    return 2.0 * atan(tan(fov / 2.0) * (double)height / (double)width);
+}
+
+static GLint loc(GLuint p, const char *name) { return glGetUniformLocation(p, name); }
+
+static void set_vec3(GLuint p, const char *name, const float *v) { glUniform3fv(loc(p, name), 1, v); }
+
+static void uniform_array_name(char *buf, size_t n, const char *base, int k)
+{
+    snprintf(buf, n, "%s[%d]", base, k);
+}
+
+static void set_array_vec3(GLuint p, const char *base, int k, const double *v)
+{
+    char name[64];
+    uniform_array_name(name, sizeof name, base, k);
+    float f[3] = { (float)v[0], (float)v[1], (float)v[2] };
+    glUniform3fv(loc(p, name), 1, f);
+}
+
+static void set_array_float(GLuint p, const char *base, int k, double v)
+{
+    char name[64];
+    uniform_array_name(name, sizeof name, base, k);
+    glUniform1f(loc(p, name), (float)v);
+}
+
+static void affine_to_float(const Affine *a, float m[16])
+{
+    for (int c = 0; c < 4; c++)
+        for (int r = 0; r < 4; r++)
+            m[c * 4 + r] = r < 3 ? (float)a->m[r][c] : (c == 3 ? 1.0f : 0.0f);
+}
+
+/* One light's uniforms: the parameters the CPU reference uses too. */
+static void upload_light(GLuint p, int k, const Light *l)
+{
+    char name[64];
+    uniform_array_name(name, sizeof name, "u_light_kind", k);
+    glUniform1i(loc(p, name), (int)l->kind);
+    set_array_vec3(p, "u_light_color", k, l->color);
+    set_array_float(p, "u_light_intensity", k, l->intensity);
+    set_array_float(p, "u_light_ambient", k, l->ambient_intensity);
+    set_array_vec3(p, "u_light_direction", k, l->direction);
+    set_array_vec3(p, "u_light_location", k, l->location);
+    set_array_vec3(p, "u_light_local_location", k, l->local_location);
+    set_array_vec3(p, "u_light_attenuation", k, l->attenuation);
+    set_array_float(p, "u_light_radius", k, l->radius);
+    set_array_float(p, "u_light_beam", k, l->beam_width);
+    set_array_float(p, "u_light_cutoff", k, l->cut_off_angle);
+    float m[16];
+    affine_to_float(&l->to_local, m);
+    uniform_array_name(name, sizeof name, "u_light_to_local", k);
+    glUniformMatrix4fv(loc(p, name), 1, GL_FALSE, m);
+}
+
+static bool is_directional(const LightItem *li) { return strcmp(li->node->type->name, "DirectionalLight") == 0; }
+
+/* The lights of one shape: the headlight, the DirectionalLights in its
+ * scope, every Point and SpotLight (their radius is tested per pixel). */
+static void set_lights(GLuint p, const Frame *f, const DrawItem *d)
+{
+    int k = 0;
+    Light l;
+    if (renderer_headlight_on(f)) {
+        headlight_params(f, &l);
+        upload_light(p, k++, &l);
+    }
+    for (size_t j = 0; j < d->scope_count && k < SHADER_MAX_LIGHTS; j++) {
+        light_params(&f->lights[f->scope_ids[d->scope_first + j]], &l);
+        if (l.on)
+            upload_light(p, k++, &l);
+    }
+    for (size_t j = 0; j < f->nlights && k < SHADER_MAX_LIGHTS; j++) {
+        if (is_directional(&f->lights[j]))
+            continue;
+        light_params(&f->lights[j], &l);
+        if (l.on)
+            upload_light(p, k++, &l);
+    }
+    glUniform1i(loc(p, "u_light_count"), k);
+}
+
+/* 6.49 TextureTransform: Tc' = -C S R C T Tc, as a 3x3 matrix. */
+static void texture_matrix(const Node *tt, float out[9])
+{
+    double m[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+    if (tt) {
+        const float *c = node_field(tt, "center")->u.v, *s = node_field(tt, "scale")->u.v;
+        const float *t = node_field(tt, "translation")->u.v;
+        double a = node_field(tt, "rotation")->u.f, ca = cos(a), sa = sin(a);
+        /* applied to Tc in order: T, C, R, S, -C */
+        double tx = t[0] + c[0], ty = t[1] + c[1];
+        double r00 = ca * s[0], r01 = -sa * s[0], r10 = sa * s[1], r11 = ca * s[1];
+        m[0] = r00, m[3] = r01, m[6] = r00 * tx + r01 * ty - c[0];
+        m[1] = r10, m[4] = r11, m[7] = r10 * tx + r11 * ty - c[1];
+    }
+    for (int k = 0; k < 9; k++)
+        out[k] = (float)m[k];
+}
+
+static void set_fog(GLuint p, const Frame *f)
+{
+    Fog fog;
+    fog_params(f, &fog);
+    float c[3] = { (float)fog.color[0], (float)fog.color[1], (float)fog.color[2] }, m[16];
+    set_vec3(p, "u_fog_color", c);
+    glUniform1i(loc(p, "u_fog_kind"), (int)fog.kind);
+    glUniform1f(loc(p, "u_fog_range"), (float)fog.visibility_range);
+    affine_to_float(&fog.to_local, m);
+    glUniformMatrix4fv(loc(p, "u_fog_to_local"), 1, GL_FALSE, m);
+}
+
+typedef struct {
+    const DrawItem *item;
+    GpuMesh *mesh;
+    double depth;      /* view-space distance of the bbox centre */
+    bool transparent;
+} Draw;
+
+static int back_to_front(const void *a, const void *b)
+{
+    const Draw *x = a, *y = b;
+    if (x->transparent != y->transparent)
+        return x->transparent ? 1 : -1;
+    if (!x->transparent)
+        return 0;
+    return (x->depth < y->depth) - (x->depth > y->depth); /* farther first */
+}
+
+/* Material, Color and texture uniforms (Tables 2-5, 2-6). */
+static bool set_appearance(Renderer *r, GLuint p, const DrawItem *d, const GpuMesh *m)
+{
+    const Node *material = d->appearance ? typed_node(d->appearance, "material", "Material") : NULL;
+    const Node *texture = d->appearance ? field_node(d->appearance, "texture") : NULL;
+    const Node *tt = d->appearance ? typed_node(d->appearance, "textureTransform", "TextureTransform") : NULL;
+    bool lines = m->primitive != MESH_TRIANGLES;
+    float zero[3] = { 0, 0, 0 };
+    glUniform1i(loc(p, "u_lit"), material != NULL);
+    glUniform1i(loc(p, "u_lines"), lines);
+    glUniform1i(loc(p, "u_has_color"), m->has_colors);
+    if (material) {
+        /* 6.24, 6.36: lines and points are unlit; without colours they take
+         * the emissiveColor */
+        set_vec3(p, "u_diffuse", node_field(material, lines ? "emissiveColor" : "diffuseColor")->u.v);
+        set_vec3(p, "u_specular", node_field(material, "specularColor")->u.v);
+        set_vec3(p, "u_emissive", node_field(material, "emissiveColor")->u.v);
+        glUniform1f(loc(p, "u_ambient_intensity"), node_field(material, "ambientIntensity")->u.f);
+        glUniform1f(loc(p, "u_shininess"), node_field(material, "shininess")->u.f);
+        glUniform1f(loc(p, "u_transparency"), node_field(material, "transparency")->u.f);
+    } else {
+        set_vec3(p, "u_diffuse", zero);
+        glUniform1f(loc(p, "u_transparency"), 0.0f);
+    }
+    GpuTexture *gt = texture && !lines ? texture_for(r, texture) : NULL;
+    glUniform1i(loc(p, "u_tex_components"), gt ? gt->components : 0);
+    float tm[9];
+    texture_matrix(tt, tm);
+    glUniformMatrix3fv(loc(p, "u_texture_matrix3"), 1, GL_FALSE, tm);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, gt ? gt->id : 0);
+    glUniform1i(loc(p, "u_texture"), 0);
+    return (material && node_field(material, "transparency")->u.f > 0.0f) ||
+           (gt && (gt->components == 2 || gt->components == 4));
+}
+
+static void draw_background(Renderer *r, const Frame *f, const Mat4 *projection)
+{
+    const Node *bg = f->background;
+    if (!bg)
+        return;
+    GLuint p = r->background_program;
+    glUseProgram(p);
+    const Value *sky = node_field(bg, "skyColor"), *ground = node_field(bg, "groundColor");
+    const Value *sa = node_field(bg, "skyAngle"), *ga = node_field(bg, "groundAngle");
+    int ns = (int)(sky->u.mf.count < 16 ? sky->u.mf.count : 16);
+    int ng = (int)(ground->u.mf.count < 16 ? ground->u.mf.count : 16);
+    glUniform1i(loc(p, "u_sky_count"), ns);
+    glUniform1i(loc(p, "u_ground_count"), ng);
+    if (ns)
+        glUniform3fv(loc(p, "u_sky"), ns, sky->u.mf.data);
+    if (ng)
+        glUniform3fv(loc(p, "u_ground"), ng, ground->u.mf.data);
+    int nsa = (int)(sa->u.mf.count < 16 ? sa->u.mf.count : 16);
+    int nga = (int)(ga->u.mf.count < 16 ? ga->u.mf.count : 16);
+    if (nsa)
+        glUniform1fv(loc(p, "u_sky_angle"), nsa, sa->u.mf.data);
+    if (nga)
+        glUniform1fv(loc(p, "u_ground_angle"), nga, ga->u.mf.data);
+    /* directions: clip -> eye -> world (rotation only) -> background */
+    Mat4 rot = f->view, bgrot = f->background_model, vp, inv;
+    rot.m[12] = rot.m[13] = rot.m[14] = 0.0;
+    bgrot.m[12] = bgrot.m[13] = bgrot.m[14] = 0.0;
+    mat4_mul(projection, &rot, &vp);
+    mat4_mul(&vp, &bgrot, &vp);
+    if (!mat4_invert(&vp, &inv))
+        return;
+    float m[16];
+    mat4_to_float(&inv, m);
+    glUniformMatrix4fv(loc(p, "u_inverse_rotation"), 1, GL_FALSE, m);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glBindVertexArray(r->empty_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glEnable(GL_DEPTH_TEST);
+}
+
+/* The far plane when visibilityLimit is 0: beyond every drawn box. */
+static double far_plane(const Frame *f, const Draw *draws, size_t n, double near)
+{
+    double far = near * 2.0;
+    for (size_t k = 0; k < n; k++) {
+        const GpuMesh *m = draws[k].mesh;
+        for (int c = 0; c < 8; c++) {
+            double p[3] = { c & 1 ? m->bbox_max[0] : m->bbox_min[0], c & 2 ? m->bbox_max[1] : m->bbox_min[1],
+                            c & 4 ? m->bbox_max[2] : m->bbox_min[2] }, w[3], e[3];
+            mat4_point(&draws[k].item->model, p, w);
+            mat4_point(&f->view, w, e);
+            double d = sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+            if (d * 1.01 + near > far)
+                far = d * 1.01 + near;
+        }
+    }
+    return far;
+}
+
+bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err, size_t errn)
+{
+    glViewport(0, 0, width, height);
+    glClearColor(0, 0, 0, 1);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    for (size_t k = 0; k < r->nmeshes; k++)
+        r->meshes[k].used = false;
+    Draw *draws = calloc(f->count ? f->count : 1, sizeof *draws);
+    if (!draws) {
+        snprintf(err, errn, "out of memory");
+        return false;
+    }
+    /* the cache may grow (and move) while meshes are made: keep indices
+     * until every mesh is there */
+    size_t n = 0;
+    size_t *slots = malloc((f->count ? f->count : 1) * sizeof *slots);
+    if (!slots) {
+        free(draws);
+        snprintf(err, errn, "out of memory");
+        return false;
+    }
+    for (size_t k = 0; k < f->count; k++) {
+        GpuMesh *m = mesh_for(r, f->items[k].geometry);
+        if (m && m->index_count > 0) {
+            slots[n] = (size_t)(m - r->meshes);
+            draws[n++] = (Draw){ &f->items[k], NULL, 0.0, false };
+        }
+    }
+    for (size_t k = 0; k < n; k++)
+        draws[k].mesh = &r->meshes[slots[k]];
+    free(slots);
+    /* 6.29: near at avatarSize[0] / 2, far at visibilityLimit or past all */
+    double near = 0.125, limit = 0.0;
+    if (f->navigation) {
+        const Value *av = node_field(f->navigation, "avatarSize");
+        if (av->u.mf.count > 0 && ((float *)av->u.mf.data)[0] > 0.0f)
+            near = ((float *)av->u.mf.data)[0] / 2.0;
+        limit = node_field(f->navigation, "visibilityLimit")->u.f;
+    }
+    double far = limit > near ? limit : far_plane(f, draws, n, near);
+    Mat4 projection, vp;
+    mat4_perspective(&projection, renderer_vertical_fov(f, width, height), (double)width / height, near, far);
+    draw_background(r, f, &projection);
+    mat4_mul(&projection, &f->view, &vp);
+    GLuint p = r->shape_program;
+    glUseProgram(p);
+    float m16[16];
+    mat4_to_float(&vp, m16);
+    glUniformMatrix4fv(loc(p, "u_view_projection"), 1, GL_FALSE, m16);
+    float eye[3] = { (float)f->eye[0], (float)f->eye[1], (float)f->eye[2] };
+    set_vec3(p, "u_eye", eye);
+    set_fog(p, f);
+    for (size_t k = 0; k < n; k++) {
+        const Node *mat = draws[k].item->appearance ? typed_node(draws[k].item->appearance, "material", "Material") : NULL;
+        draws[k].transparent = mat && node_field(mat, "transparency")->u.f > 0.0f;
+        const GpuMesh *m = draws[k].mesh;
+        double c[3] = { (m->bbox_min[0] + m->bbox_max[0]) / 2, (m->bbox_min[1] + m->bbox_max[1]) / 2,
+                        (m->bbox_min[2] + m->bbox_max[2]) / 2 }, w[3], e[3];
+        mat4_point(&draws[k].item->model, c, w);
+        mat4_point(&f->view, w, e);
+        draws[k].depth = -e[2];
+    }
+    /* opaque shapes in scene order, then transparent ones back to front;
+     * qsort is not stable, so opaque order is kept by the index below */
+    for (size_t k = 0; k < n; k++)
+        if (!draws[k].transparent)
+            draws[k].depth = (double)k;
+    qsort(draws, n, sizeof *draws, back_to_front);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    for (size_t k = 0; k < n; k++) {
+        const DrawItem *d = draws[k].item;
+        GpuMesh *m = draws[k].mesh;
+        bool transparent = set_appearance(r, p, d, m);
+        if (transparent) {
+            glEnable(GL_BLEND);
+            glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+            glDepthMask(GL_FALSE);
+        } else {
+            glDisable(GL_BLEND);
+            glDepthMask(GL_TRUE);
+        }
+        mat4_to_float(&d->model, m16);
+        glUniformMatrix4fv(loc(p, "u_model"), 1, GL_FALSE, m16);
+        Mat4 nm;
+        mat4_normal_matrix(&d->model, &nm);
+        float n9[9] = { (float)nm.m[0], (float)nm.m[1], (float)nm.m[2], (float)nm.m[4], (float)nm.m[5],
+                        (float)nm.m[6], (float)nm.m[8], (float)nm.m[9], (float)nm.m[10] };
+        glUniformMatrix3fv(loc(p, "u_normal_matrix"), 1, GL_FALSE, n9);
+        set_lights(p, f, d);
+        /* 4.6.3.4: solid shapes cull back faces; others are lit on both
+         * sides. A mirroring transform turns the winding around. */
+        bool mirrored = mat4_det3(&d->model) < 0.0;
+        glFrontFace(mirrored ? GL_CW : GL_CCW);
+        if (m->solid && m->primitive == MESH_TRIANGLES) {
+            glEnable(GL_CULL_FACE);
+            glCullFace(GL_BACK);
+        } else {
+            glDisable(GL_CULL_FACE);
+        }
+        glUniform1i(loc(p, "u_two_sided"), !m->solid);
+        glBindVertexArray(m->vao);
+        if (!m->has_colors)
+            glVertexAttrib3f(2, 1, 1, 1);
+        if (!m->has_normals)
+            glVertexAttrib3f(1, 0, 0, 1);
+        GLenum prim = m->primitive == MESH_TRIANGLES ? GL_TRIANGLES : m->primitive == MESH_LINES ? GL_LINES : GL_POINTS;
+        glDrawElements(prim, m->index_count, GL_UNSIGNED_INT, NULL);
+    }
+    glBindVertexArray(0);
+    glDepthMask(GL_TRUE);
+    free(draws);
+    /* meshes of geometry no longer drawn are dropped */
+    for (size_t k = 0; k < r->nmeshes;) {
+        if (!r->meshes[k].used) {
+            drop_mesh(&r->meshes[k]);
+            r->meshes[k] = r->meshes[--r->nmeshes];
+        } else {
+            k++;
+        }
+    }
+    GLenum e = glGetError();
+    if (e != GL_NO_ERROR) {
+        snprintf(err, errn, "GL error 0x%x", (unsigned)e);
+        return false;
+    }
+    return true;
+}

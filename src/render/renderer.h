@@ -1,0 +1,27 @@
+/* The GL 3.3 core renderer, one for the OSMesa context and the GLFW
+ * window alike. It reads the scene (never changes it): per frame the
+ * lights and materials come from the current field values, and meshes
+ * are rebuilt only when their geometry changed (Node.changes). */
+#ifndef VRML_RENDERER_H
+#define VRML_RENDERER_H
+
+#include "collect.h"
+
+#include <stdbool.h>
+#include <stddef.h>
+
+typedef struct Renderer Renderer;
+
+/* A GL context must be current. */
+Renderer *renderer_new(char *err, size_t errn);
+void renderer_free(Renderer *r);
+
+/* Draws the frame into the current framebuffer of width x height. */
+bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err, size_t errn);
+
+/* The headlight (NavigationInfo.headlight, 4.6.6) as the last frame had it. */
+bool renderer_headlight_on(const Frame *f);
+/* 6.53 fieldOfView is the smaller of the two angles: the vertical one. */
+double renderer_vertical_fov(const Frame *f, int width, int height);
+
+#endif

@@ -1,0 +1,255 @@
+/* Snapshot files: PNG plus one JSON line. */
+#include "snapshot.h"
+
+#include "context.h"
+#include "gl.h"
+#include "image_io.h"
+#include "renderer.h"
+#include "light_params.h"
+#include "sha256.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void json_string(FILE *out, const char *s)
+{
+    fputc('"', out);
+    for (const unsigned char *p = (const unsigned char *)(s ? s : ""); *p; p++) {
+        if (*p == '"' || *p == '\\')
+            fprintf(out, "\\%c", *p);
+        else if (*p < 0x20)
+            fprintf(out, "\\u%04x", *p);
+        else
+            fputc(*p, out);
+    }
+    fputc('"', out);
+}
+
+static void json_number(FILE *out, double v)
+{
+    if (isfinite(v))
+        fprintf(out, "%.6g", v);
+    else
+        fputs("null", out); /* JSON has no inf or NaN */
+}
+
+static void json_floats(FILE *out, const float *f, int n)
+{
+    if (n == 1) {
+        json_number(out, f[0]);
+        return;
+    }
+    fputc('[', out);
+    for (int k = 0; k < n; k++) {
+        if (k)
+            fputc(',', out);
+        json_number(out, f[k]);
+    }
+    fputc(']', out);
+}
+
+static void json_element(FILE *out, World *w, ValueType et, const void *p)
+{
+    switch (et) {
+    case VT_SFBool: fputs(*(const bool *)p ? "true" : "false", out); return;
+    case VT_SFInt32: fprintf(out, "%d", (int)*(const int32_t *)p); return;
+    case VT_SFTime: {
+        double t = *(const double *)p;
+        if (isfinite(t))
+            fprintf(out, "%.6f", t);
+        else
+            fputs("null", out);
+        return;
+    }
+    case VT_SFString: json_string(out, *(char *const *)p); return;
+    case VT_SFNode: {
+        const Node *n = *(Node *const *)p;
+        if (n)
+            json_string(out, world_label(w, n));
+        else
+            fputs("null", out);
+        return;
+    }
+    default: json_floats(out, p, value_type_float_count(et)); return;
+    }
+}
+
+static void json_value(FILE *out, World *w, const Value *v)
+{
+    if (v->type == VT_SFImage) {
+        const Image *img = &v->u.img;
+        fprintf(out, "[%d,%d,%d", img->width, img->height, img->components);
+        for (size_t k = 0; k < (size_t)img->width * (size_t)img->height; k++)
+            fprintf(out, ",%u", (unsigned)img->pixels[k]);
+        fputc(']', out);
+        return;
+    }
+    if (!value_type_is_mf(v->type)) {
+        json_element(out, w, v->type, &v->u);
+        return;
+    }
+    ValueType et = value_type_element(v->type);
+    size_t es = value_mf_element_size(v->type);
+    fputc('[', out);
+    for (size_t k = 0; k < v->u.mf.count; k++) {
+        if (k)
+            fputc(',', out);
+        json_element(out, w, et, (const char *)v->u.mf.data + k * es);
+    }
+    fputc(']', out);
+}
+
+static void json_vec3(FILE *out, const double *v)
+{
+    fputc('[', out);
+    for (int k = 0; k < 3; k++) {
+        if (k)
+            fputc(',', out);
+        json_number(out, v[k]);
+    }
+    fputc(']', out);
+}
+
+/* One light as it lit the frame: world-space location and direction. */
+static void json_light(FILE *out, World *w, const char *label, const char *type, const Light *l)
+{
+    fputs("{\"label\":", out);
+    json_string(out, label);
+    fprintf(out, ",\"type\":\"%s\",\"on\":%s,\"intensity\":", type, l->on ? "true" : "false");
+    json_number(out, l->intensity);
+    fputs(",\"ambientIntensity\":", out);
+    json_number(out, l->ambient_intensity);
+    fputs(",\"color\":", out);
+    json_vec3(out, l->color);
+    if (l->kind != LIGHT_DIRECTIONAL) {
+        fputs(",\"location\":", out);
+        json_vec3(out, l->location);
+    }
+    if (l->kind != LIGHT_POINT) {
+        fputs(",\"direction\":", out);
+        json_vec3(out, l->direction);
+    }
+    if (l->kind != LIGHT_DIRECTIONAL) {
+        fputs(",\"radius\":", out);
+        json_number(out, l->radius);
+        fputs(",\"attenuation\":", out);
+        json_vec3(out, l->attenuation);
+    }
+    if (l->kind == LIGHT_SPOT) {
+        fputs(",\"beamWidth\":", out);
+        json_number(out, l->beam_width);
+        fputs(",\"cutOffAngle\":", out);
+        json_number(out, l->cut_off_angle);
+    }
+    fputc('}', out);
+    (void)w;
+}
+
+static bool wanted(const char *const *fields, const char *label, const char *name)
+{
+    if (!fields)
+        return true;
+    size_t ll = strlen(label);
+    for (; *fields; fields++)
+        if (strncmp(*fields, label, ll) == 0 && (*fields)[ll] == '.' && strcmp(*fields + ll + 1, name) == 0)
+            return true;
+    return false;
+}
+
+bool snapshot_write(const SnapshotSink *sink, int index, double t, const unsigned char *rgb,
+                    int width, int height, World *w, const Scene *s, const Frame *f,
+                    bool headlight, char *err, size_t errn)
+{
+    char name[32], path[4096];
+    snprintf(name, sizeof name, "%04d.png", index);
+    snprintf(path, sizeof path, "%s/%s", sink->dir, name);
+    if (!image_write_png_rgb8(path, rgb, width, height, err, errn))
+        return false;
+    char digest[65];
+    sha256_hex(rgb, (size_t)width * (size_t)height * 3, digest);
+    FILE *out = sink->jsonl;
+    fprintf(out, "{\"index\":%d,\"t\":", index);
+    json_number(out, t);
+    fprintf(out, ",\"image\":\"%s\",\"pixels_sha256\":\"%s\",\"lights\":[", name, digest);
+    bool first = true;
+    Light l;
+    if (headlight) {
+        headlight_params(f, &l);
+        json_light(out, w, "headlight", "DirectionalLight", &l);
+        first = false;
+    }
+    for (size_t k = 0; k < f->nlights; k++) {
+        if (!first)
+            fputc(',', out);
+        light_params(&f->lights[k], &l);
+        json_light(out, w, world_label(w, f->lights[k].node), f->lights[k].node->type->name, &l);
+        first = false;
+    }
+    fputs("],\"fields\":{", out);
+    first = true;
+    for (size_t k = 0; k < s->node_count; k++) {
+        const Node *n = s->nodes[k];
+        if (n->is_template || !n->name)
+            continue;
+        const char *label = world_label(w, n);
+        for (int j = 0; j < n->type->field_count; j++) {
+            const FieldDef *fd = &n->type->fields[j];
+            if (fd->access != ACC_EXPOSED || !wanted(sink->fields, label, fd->name))
+                continue;
+            if (!first)
+                fputc(',', out);
+            char key[600];
+            snprintf(key, sizeof key, "%s.%s", label, fd->name);
+            json_string(out, key);
+            fputc(':', out);
+            json_value(out, w, &n->values[j]);
+            first = false;
+        }
+    }
+    fputs("}}\n", out);
+    if (ferror(out)) {
+        snprintf(err, errn, "cannot write snapshots.jsonl");
+        return false;
+    }
+    return true;
+}
+
+/* RGBA rows bottom to top -> RGB rows top to bottom, averaging ss x ss
+ * blocks. */
+static void to_rgb(const unsigned char *rgba, int w, int h, int ss, unsigned char *rgb)
+{
+    int W = w * ss;
+    unsigned n = (unsigned)(ss * ss);
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++)
+            for (int c = 0; c < 3; c++) {
+                unsigned sum = 0;
+                for (int dy = 0; dy < ss; dy++)
+                    for (int dx = 0; dx < ss; dx++) {
+                        size_t sy = (size_t)((h - 1 - y) * ss + dy), sx = (size_t)(x * ss + dx);
+                        sum += rgba[(sy * (size_t)W + sx) * 4 + (size_t)c];
+                    }
+                rgb[((size_t)y * (size_t)w + (size_t)x) * 3 + (size_t)c] = (unsigned char)((sum + n / 2) / n);
+            }
+}
+
+bool snapshot_take(Renderer *r, OffscreenContext *ctx, const SnapshotSink *sink, int index,
+                   double t, World *w, const Scene *s, const char *viewpoint, int width,
+                   int height, int ss, unsigned char *rgb, char *err, size_t errn)
+{
+    Frame f;
+    if (!frame_collect(s, viewpoint, &f)) {
+        frame_free(&f);
+        snprintf(err, errn, "out of memory");
+        return false;
+    }
+    bool ok = renderer_draw(r, &f, width * ss, height * ss, err, errn);
+    if (ok) {
+        glFinish();
+        to_rgb(offscreen_pixels(ctx), width, height, ss, rgb);
+        ok = snapshot_write(sink, index, t, rgb, width, height, w, s, &f, renderer_headlight_on(&f), err, errn);
+    }
+    frame_free(&f);
+    return ok;
+}

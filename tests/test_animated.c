@@ -1,0 +1,115 @@
+#define _POSIX_C_SOURCE 200809L /* open_memstream, mkdtemp */
+/* An animated world (issue 4, test d): a ColorInterpolator drives
+ * Material.diffuseColor and a ScalarInterpolator a SpotLight's intensity.
+ * At each time the logged fields and the pixel at the centre follow the
+ * values worked out by hand from 4.6.8 and 6.10:
+ *   cycle 4 s; colour keys [0 .5 1] red, blue, red; intensity 0.2 -> 1.
+ *   t 0: f 0,    red,              I 0.2 -> pixel (51, 0, 0)
+ *   t 1: f 0.25, red..blue halfway in HSV the short way (through
+ *        magenta, hue 300): (1 0 1),  I 0.4 -> (102, 0, 102)
+ *   t 2: f 0.5,  blue,             I 0.6 -> (0, 0, 153)
+ *   t 3: f 0.75, blue..red halfway: (1 0 1), I 0.8 -> (204, 0, 204)
+ * The spot shines straight down on the quad, ambient 0, no headlight, so
+ * the centre is I x diffuse. */
+#include "test_util.h"
+
+#include "../src/events/world.h"
+#include "../src/render/collect.h"
+#include "../src/render/context.h"
+#include "../src/render/gl.h"
+#include "../src/render/renderer.h"
+#include "../src/render/snapshot.h"
+
+#include <stdlib.h>
+#include <unistd.h>
+
+#define W 64
+#define H 48
+
+static const char world[] =
+    "#VRML V2.0 utf8\n"
+    "Viewpoint { position 0 0 5 }\n"
+    "NavigationInfo { headlight FALSE }\n"
+    "DEF Spot SpotLight { location 0 0 2 direction 0 0 -1 beamWidth 0.5 cutOffAngle 0.8 }\n"
+    "Shape {\n"
+    "  appearance Appearance { material DEF Paint Material { diffuseColor 1 0 0 ambientIntensity 0 } }\n"
+    "  geometry IndexedFaceSet { coord Coordinate { point [ -40 -40 0, 40 -40 0, 40 40 0, -40 40 0 ] }\n"
+    "                            coordIndex [ 0 1 2 3 ] }\n"
+    "}\n"
+    "DEF Clock TimeSensor { cycleInterval 4 loop TRUE }\n"
+    "DEF Hue ColorInterpolator { key [ 0 0.5 1 ] keyValue [ 1 0 0, 0 0 1, 1 0 0 ] }\n"
+    "DEF Dim ScalarInterpolator { key [ 0 1 ] keyValue [ 0.2 1 ] }\n"
+    "ROUTE Clock.fraction_changed TO Hue.set_fraction\n"
+    "ROUTE Clock.fraction_changed TO Dim.set_fraction\n"
+    "ROUTE Hue.value_changed TO Paint.set_diffuseColor\n"
+    "ROUTE Dim.value_changed TO Spot.set_intensity\n";
+
+static void test_fields_and_pixels_follow_the_interpolators(void **state)
+{
+    (void)state;
+    static const struct { double t; const char *color, *intensity; int r, g, b; } want[] = {
+        { 0, "\"Paint.diffuseColor\":[1,0,0]", "\"Spot.intensity\":0.2", 51, 0, 0 },
+        { 1, "\"Paint.diffuseColor\":[1,0,1]", "\"Spot.intensity\":0.4", 102, 0, 102 },
+        { 2, "\"Paint.diffuseColor\":[0,0,1]", "\"Spot.intensity\":0.6", 0, 0, 153 },
+        { 3, "\"Paint.diffuseColor\":[1,0,1]", "\"Spot.intensity\":0.8", 204, 0, 204 },
+    };
+    char err[512];
+    OffscreenContext *ctx = offscreen_new(W, H, err, sizeof err);
+    assert_non_null(ctx);
+    Renderer *r = renderer_new(err, sizeof err);
+    assert_non_null(r);
+    Parsed p;
+    parsed_text(&p, world);
+    assert_non_null(p.scene);
+    SimClock clock;
+    sim_clock_init(&clock, 0);
+    World *w = world_new(p.scene, &clock.base);
+    assert_non_null(w);
+    char dir[] = "/tmp/vrml-anim-XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    unsigned char rgb[W * H * 3];
+    for (int k = 0; k < 4; k++) {
+        sim_clock_set(&clock, want[k].t);
+        world_tick(w);
+        Frame f;
+        assert_true(frame_collect(p.scene, NULL, &f));
+        assert_true(renderer_draw(r, &f, W, H, err, sizeof err));
+        glFinish();
+        const unsigned char *px = offscreen_pixels(ctx);
+        for (int y = 0; y < H; y++)
+            for (int x = 0; x < W; x++)
+                memcpy(rgb + ((size_t)y * W + (size_t)x) * 3, px + ((size_t)(H - 1 - y) * W + (size_t)x) * 4, 3);
+        const unsigned char *c = rgb + ((size_t)(H / 2) * W + W / 2) * 3;
+        printf("  t=%g: centre pixel %u %u %u\n", want[k].t, c[0], c[1], c[2]);
+        assert_true(abs(c[0] - want[k].r) <= 2 && abs(c[1] - want[k].g) <= 2 && abs(c[2] - want[k].b) <= 2);
+        char *log = NULL;
+        size_t len = 0;
+        FILE *jsonl = open_memstream(&log, &len);
+        SnapshotSink sink = { dir, jsonl, NULL };
+        assert_true(snapshot_write(&sink, k, want[k].t, rgb, W, H, w, p.scene, &f, false, err, sizeof err));
+        fclose(jsonl);
+        if (!strstr(log, want[k].color) || !strstr(log, want[k].intensity))
+            fprintf(stderr, "log: %s", log);
+        assert_non_null(strstr(log, want[k].color));
+        assert_non_null(strstr(log, want[k].intensity));
+        free(log);
+        frame_free(&f);
+        char png[300];
+        snprintf(png, sizeof png, "%s/%04d.png", dir, k);
+        assert_int_equal(access(png, R_OK), 0);
+        unlink(png);
+    }
+    rmdir(dir);
+    world_free(w);
+    parsed_free(&p);
+    renderer_free(r);
+    offscreen_free(ctx);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_fields_and_pixels_follow_the_interpolators),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,105 @@
+#define _POSIX_C_SOURCE 200809L /* mkdtemp */
+/* Snapshots of every corpus world that parses, at t = 0 and t = 1 (issue
+ * 4, test e): no crash, both images and both log lines written. It runs
+ * in one process through the code `vrml snap` uses (snapshot_take), so
+ * 350 worlds do not pay 350 process starts. */
+#include "test_util.h"
+
+#include "../src/events/world.h"
+#include "../src/render/context.h"
+#include "../src/render/renderer.h"
+#include "../src/render/snapshot.h"
+
+#include <stdlib.h>
+#include <unistd.h>
+
+#define W 80
+#define H 60
+
+static const char *corpus_dir;
+
+static void test_every_corpus_world_snaps(void **state)
+{
+    (void)state;
+    char err[1024], path[8192 + 4096], line[8192];
+    OffscreenContext *ctx = offscreen_new(W, H, err, sizeof err);
+    assert_non_null(ctx);
+    char dir[] = "/tmp/vrml-corpus-snap-XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    Registry reg;
+    registry_init(&reg);
+    DiagList d;
+    diag_init(&d);
+    assert_true(catalog_register(&reg, &d));
+    snprintf(path, sizeof path, "%s/CATALOG.tsv", corpus_dir);
+    FILE *cat = fopen(path, "r");
+    assert_non_null(cat);
+    assert_non_null(fgets(line, sizeof line, cat));
+    unsigned char rgb[W * H * 3];
+    int worlds = 0, failed = 0;
+    while (fgets(line, sizeof line, cat)) {
+        char *tab = strchr(line, '\t');
+        if (!tab)
+            continue;
+        *tab = '\0';
+        snprintf(path, sizeof path, "%s/%s", corpus_dir, line);
+        diag_free(&d);
+        Scene *s = vrml_parse_file(&reg, path, &d);
+        if (!s)
+            continue;
+        worlds++;
+        SimClock clock;
+        sim_clock_init(&clock, 0);
+        World *w = world_new(s, &clock.base);
+        Renderer *r = renderer_new(err, sizeof err);
+        char jsonl_path[300];
+        snprintf(jsonl_path, sizeof jsonl_path, "%s/snapshots.jsonl", dir);
+        FILE *jsonl = fopen(jsonl_path, "w");
+        bool ok = w && r && jsonl;
+        SnapshotSink sink = { dir, jsonl, NULL };
+        for (int k = 0; k < 2 && ok; k++) {
+            sim_clock_set(&clock, k);
+            world_tick(w);
+            ok = snapshot_take(r, ctx, &sink, k, k, w, s, NULL, W, H, 1, rgb, err, sizeof err);
+            char png[300];
+            snprintf(png, sizeof png, "%s/%04d.png", dir, k);
+            ok = ok && access(png, R_OK) == 0;
+            unlink(png);
+        }
+        if (jsonl)
+            fclose(jsonl);
+        int lines = 0;
+        FILE *in = fopen(jsonl_path, "r");
+        for (int c; in && (c = fgetc(in)) != EOF;)
+            lines += c == '\n';
+        if (in)
+            fclose(in);
+        unlink(jsonl_path);
+        if (!ok || lines != 2) {
+            fprintf(stderr, "%s: snapshot failed: %s\n", path, err);
+            failed++;
+        }
+        renderer_free(r);
+        world_free(w);
+        scene_free(s);
+    }
+    fclose(cat);
+    rmdir(dir);
+    diag_free(&d);
+    registry_free(&reg);
+    offscreen_free(ctx);
+    printf("corpus snap: %d worlds, %d failed\n", worlds, failed);
+    assert_true(worlds > 300);
+    assert_int_equal(failed, 0);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc != 2) {
+        fprintf(stderr, "usage: test_corpus_snap CORPUS_DIR\n");
+        return 2;
+    }
+    corpus_dir = argv[1];
+    const struct CMUnitTest tests[] = { cmocka_unit_test(test_every_corpus_world_snaps) };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

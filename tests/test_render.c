@@ -1,0 +1,333 @@
+/* Rendered pixels against the CPU reference of the lighting model (issue
+ * 4, test b). Each scene is one big quad in the plane z = 0 facing a
+ * camera at (0, 0, 5), so every pixel's inputs are known: the point is
+ * where the ray through the pixel's centre meets the plane, the normal is
+ * +Z. The lights the reference uses are written out by hand here from the
+ * scene text (so scoping and transforms are checked too, not copied from
+ * the renderer). A pixel may differ by at most 2/255 in each channel,
+ * except in a thin band where the reference itself jumps (beam and
+ * radius edges: it jumps within a twentieth of a pixel), which must stay
+ * under 4% of the image. */
+#include "test_util.h"
+
+#include "../src/events/world.h"
+#include "../src/render/collect.h"
+#include "../src/render/context.h"
+#include "../src/render/gl.h"
+#include "../src/render/lighting.h"
+#include "../src/render/renderer.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+#define W 160
+#define H 120
+#define FOV 0.785398 /* the default fieldOfView: the vertical angle here */
+
+typedef struct {
+    OffscreenContext *ctx;
+    Renderer *r;
+} Gpu;
+
+static int setup(void **state)
+{
+    static Gpu gpu;
+    char err[512];
+    gpu.ctx = offscreen_new(W, H, err, sizeof err);
+    if (!gpu.ctx) {
+        fprintf(stderr, "%s\n", err);
+        return -1;
+    }
+    gpu.r = renderer_new(err, sizeof err);
+    if (!gpu.r) {
+        fprintf(stderr, "%s\n", err);
+        return -1;
+    }
+    *state = &gpu;
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    Gpu *g = *state;
+    renderer_free(g->r);
+    offscreen_free(g->ctx);
+    return 0;
+}
+
+/* The quad's world, with the material and the lights given as VRML. */
+static char *world_text(const char *material, const char *extra)
+{
+    static char buf[8192];
+    snprintf(buf, sizeof buf,
+             "#VRML V2.0 utf8\n"
+             "Viewpoint { position 0 0 5 }\n"
+             "%s\n"
+             "Shape {\n"
+             "  appearance Appearance { material Material { %s } }\n"
+             "  geometry IndexedFaceSet { coord Coordinate { point [ -40 -40 0, 40 -40 0, 40 40 0, -40 40 0 ] }\n"
+             "                            coordIndex [ 0 1 2 3 ] }\n"
+             "}\n",
+             extra, material);
+    return buf;
+}
+
+static void reference_at(const Surface *s, const Light *lights, int n, const Fog *fog,
+                         double px, double py, double rgba[4])
+{
+    double th = tan(FOV / 2.0), tw = th * (double)W / H;
+    double nx = px / W * 2.0 - 1.0, ny = 1.0 - py / H * 2.0;
+    double dir[3] = { nx * tw, ny * th, -1.0 };
+    double eye[3] = { 0, 0, 5 }, p[3] = { eye[0] + 5 * dir[0], eye[1] + 5 * dir[1], 0 };
+    double normal[3] = { 0, 0, 1 };
+    lighting_evaluate(s, lights, n, fog, p, normal, eye, rgba);
+}
+
+static void compare(Gpu *g, const char *text, const Surface *s, const Light *lights, int n, const Fog *fog)
+{
+    Parsed p;
+    parsed_text(&p, text);
+    if (!p.scene)
+        diag_print(&p.diags, stderr);
+    assert_non_null(p.scene);
+    Frame f;
+    char err[512];
+    assert_true(frame_collect(p.scene, NULL, &f));
+    assert_true(renderer_draw(g->r, &f, W, H, err, sizeof err));
+    glFinish();
+    const unsigned char *px = offscreen_pixels(g->ctx);
+    int bad = 0, band = 0;
+    double worst = 0.0;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            double want[4], probe[4];
+            reference_at(s, lights, n, fog, x + 0.5, y + 0.5, want);
+            /* a discontinuity at the pixel: the reference jumps within a
+             * twentieth of a pixel (a steep but continuous ramp does not) */
+            bool jumps = false;
+            static const double off[4][2] = { { 0.45, 0.5 }, { 0.55, 0.5 }, { 0.5, 0.45 }, { 0.5, 0.55 } };
+            for (int k = 0; k < 4 && !jumps; k++) {
+                reference_at(s, lights, n, fog, x + off[k][0], y + off[k][1], probe);
+                for (int c = 0; c < 3; c++)
+                    jumps |= fabs(probe[c] - want[c]) > 2.0 / 255.0;
+            }
+            const unsigned char *got = px + ((size_t)(H - 1 - y) * W + (size_t)x) * 4;
+            for (int c = 0; c < 3; c++) {
+                double d = fabs(got[c] / 255.0 - want[c]);
+                if (jumps)
+                    continue;
+                if (d > worst)
+                    worst = d;
+                if (d > 2.0 / 255.0 + 1e-9) {
+                    if (bad < 5)
+                        fprintf(stderr, "pixel %d,%d channel %d: %u, reference %.2f\n", x, y, c, got[c], want[c] * 255.0);
+                    bad++;
+                }
+            }
+            band += jumps;
+        }
+    printf("  worst difference %.2f/255, %d pixels in discontinuity bands\n", worst * 255.0, band);
+    frame_free(&f);
+    parsed_free(&p);
+    assert_int_equal(bad, 0);
+    assert_true(band < W * H / 25);
+}
+
+static Surface surface(double r, double g, double b)
+{
+    Surface s;
+    memset(&s, 0, sizeof s);
+    s.lit = true;
+    s.diffuse[0] = r, s.diffuse[1] = g, s.diffuse[2] = b;
+    s.ambient_intensity = 0.2; /* the Material default */
+    return s;
+}
+
+static Light light(LightKind kind, double intensity, double ambient)
+{
+    Light l;
+    memset(&l, 0, sizeof l);
+    l.kind = kind;
+    l.on = true;
+    l.intensity = intensity;
+    l.ambient_intensity = ambient;
+    l.color[0] = l.color[1] = l.color[2] = 1;
+    l.attenuation[0] = 1;
+    l.radius = 100;
+    affine_identity(&l.to_local);
+    return l;
+}
+
+static void unit(double *v)
+{
+    double len = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    for (int k = 0; k < 3; k++)
+        v[k] /= len;
+}
+
+static void test_directional_with_specular(void **state)
+{
+    Surface s = surface(0.8, 0.6, 0.4);
+    s.specular[0] = s.specular[1] = s.specular[2] = 0.5;
+    s.shininess = 0.3;
+    s.emissive[0] = 0.05;
+    s.ambient_intensity = 0.4;
+    Light l = light(LIGHT_DIRECTIONAL, 0.8, 0.2);
+    double d[3] = { 0.3, -0.4, -1 };
+    unit(d);
+    memcpy(l.direction, d, sizeof d);
+    compare(*state,
+            world_text("diffuseColor 0.8 0.6 0.4 specularColor 0.5 0.5 0.5 shininess 0.3 "
+                       "emissiveColor 0.05 0 0 ambientIntensity 0.4",
+                       "NavigationInfo { headlight FALSE }\n"
+                       "DirectionalLight { direction 0.3 -0.4 -1 intensity 0.8 ambientIntensity 0.2 }"),
+            &s, &l, 1, NULL);
+}
+
+static void test_point_light_attenuation_radius(void **state)
+{
+    Surface s = surface(0.9, 0.9, 0.9);
+    s.specular[0] = s.specular[1] = s.specular[2] = 0.3;
+    s.shininess = 0.1;
+    Light l = light(LIGHT_POINT, 1.0, 0.3);
+    l.location[0] = l.local_location[0] = 0.5;
+    l.location[1] = l.local_location[1] = 0.5;
+    l.location[2] = l.local_location[2] = 1.0;
+    l.attenuation[0] = 0.2, l.attenuation[1] = 0.5, l.attenuation[2] = 0.3;
+    l.radius = 2.5; /* the edge of the lit disc is in view */
+    l.color[2] = 0.5;
+    compare(*state,
+            world_text("diffuseColor 0.9 0.9 0.9 specularColor 0.3 0.3 0.3 shininess 0.1",
+                       "NavigationInfo { headlight FALSE }\n"
+                       "PointLight { location 0.5 0.5 1 attenuation 0.2 0.5 0.3 radius 2.5 "
+                       "ambientIntensity 0.3 color 1 1 0.5 }"),
+            &s, &l, 1, NULL);
+}
+
+static void test_spot_light_beam_edges(void **state)
+{
+    Surface s = surface(1, 1, 1);
+    Light l = light(LIGHT_SPOT, 1.0, 0.0);
+    l.location[2] = l.local_location[2] = 2.0;
+    l.direction[2] = -1;
+    l.beam_width = 0.3;
+    l.cut_off_angle = 0.6;
+    compare(*state,
+            world_text("diffuseColor 1 1 1",
+                       "NavigationInfo { headlight FALSE }\n"
+                       "SpotLight { location 0 0 2 direction 0 0 -1 beamWidth 0.3 cutOffAngle 0.6 }"),
+            &s, &l, 1, NULL);
+}
+
+/* A PointLight under Transform { scale 2 }: its location is (0,0,1) in
+ * its own system, (0,0,2) in the world, and dL and radius are measured
+ * in its own (halved) units: 4.6.6. */
+static void test_light_in_scaled_system(void **state)
+{
+    Surface s = surface(1, 1, 1);
+    Light l = light(LIGHT_POINT, 1.0, 0.0);
+    l.location[2] = 2.0;
+    l.local_location[2] = 1.0;
+    l.attenuation[0] = 0, l.attenuation[2] = 1;
+    l.radius = 1.5;
+    memset(&l.to_local, 0, sizeof l.to_local);
+    l.to_local.m[0][0] = l.to_local.m[1][1] = l.to_local.m[2][2] = 0.5;
+    compare(*state,
+            world_text("diffuseColor 1 1 1",
+                       "NavigationInfo { headlight FALSE }\n"
+                       "Transform { scale 2 2 2 children PointLight { location 0 0 1 attenuation 0 0 1 radius 1.5 } }"),
+            &s, &l, 1, NULL);
+}
+
+/* 4.6.6: a DirectionalLight lights only its parent group's subtree: the
+ * one inside the other Group must not reach the quad. */
+static void test_directional_scope_and_headlight(void **state)
+{
+    Surface s = surface(0.5, 0.7, 0.9);
+    Light ls[2];
+    ls[0] = light(LIGHT_DIRECTIONAL, 1.0, 0.0); /* the headlight: along -Z */
+    ls[0].direction[2] = -1;
+    ls[1] = light(LIGHT_DIRECTIONAL, 0.5, 0.5);
+    double d[3] = { -1, 0, -1 };
+    unit(d);
+    memcpy(ls[1].direction, d, sizeof d);
+    compare(*state,
+            world_text("diffuseColor 0.5 0.7 0.9",
+                       "DirectionalLight { direction -1 0 -1 intensity 0.5 ambientIntensity 0.5 }\n"
+                       "Group { children [ DirectionalLight { direction 1 0 -1 color 1 0 0 } ] }"),
+            &s, ls, 2, NULL);
+}
+
+static void test_fog_linear_and_exponential(void **state)
+{
+    Surface s = surface(0.2, 0.8, 0.4);
+    Light l = light(LIGHT_DIRECTIONAL, 1.0, 0.0);
+    l.direction[2] = -1;
+    Fog fog = { FOG_LINEAR, { 0.6, 0.6, 0.7 }, 8.0, { { { 0 } } } };
+    affine_identity(&fog.to_local);
+    compare(*state,
+            world_text("diffuseColor 0.2 0.8 0.4",
+                       "NavigationInfo { headlight FALSE }\n"
+                       "DirectionalLight { direction 0 0 -1 }\n"
+                       "Fog { color 0.6 0.6 0.7 visibilityRange 8 }"),
+            &s, &l, 1, &fog);
+    fog.kind = FOG_EXPONENTIAL;
+    compare(*state,
+            world_text("diffuseColor 0.2 0.8 0.4",
+                       "NavigationInfo { headlight FALSE }\n"
+                       "DirectionalLight { direction 0 0 -1 }\n"
+                       "Fog { color 0.6 0.6 0.7 visibilityRange 8 fogType \"EXPONENTIAL\" }"),
+            &s, &l, 1, &fog);
+}
+
+/* Eight lights on one shape, each a different colour and place. */
+static void test_eight_lights(void **state)
+{
+    Surface s = surface(1, 1, 1);
+    Light ls[8];
+    char extra[4096] = "NavigationInfo { headlight FALSE }\n";
+    for (int k = 0; k < 8; k++) {
+        double a = k * 0.785398;
+        ls[k] = light(LIGHT_POINT, 0.3, 0.0);
+        ls[k].location[0] = ls[k].local_location[0] = (float)(1.5 * cos(a));
+        ls[k].location[1] = ls[k].local_location[1] = (float)(1.5 * sin(a));
+        ls[k].location[2] = ls[k].local_location[2] = 0.5;
+        ls[k].color[0] = (k & 1) ? 1 : 0.2, ls[k].color[1] = (k & 2) ? 1 : 0.2, ls[k].color[2] = (k & 4) ? 1 : 0.2;
+        ls[k].attenuation[0] = 0, ls[k].attenuation[1] = 1;
+        char line[256];
+        snprintf(line, sizeof line, "PointLight { location %.9g %.9g 0.5 intensity 0.3 attenuation 0 1 0 color %g %g %g }\n",
+                 ls[k].location[0], ls[k].location[1], ls[k].color[0], ls[k].color[1], ls[k].color[2]);
+        strcat(extra, line);
+        /* the reference reads the float the file holds */
+        for (int j = 0; j < 2; j++)
+            ls[k].location[j] = ls[k].local_location[j] = (float)ls[k].location[j];
+    }
+    compare(*state, world_text("diffuseColor 1 1 1", extra), &s, ls, 8, NULL);
+}
+
+/* Table 2-5: no Material, so unlit: white, or the Color node's colour. */
+static void test_unlit(void **state)
+{
+    Surface s;
+    memset(&s, 0, sizeof s);
+    compare(*state,
+            "#VRML V2.0 utf8\nViewpoint { position 0 0 5 }\n"
+            "Shape { geometry IndexedFaceSet { coord Coordinate { point [ -40 -40 0, 40 -40 0, 40 40 0, -40 40 0 ] }"
+            " coordIndex [ 0 1 2 3 ] } }\n",
+            &s, NULL, 0, NULL);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_directional_with_specular),
+        cmocka_unit_test(test_point_light_attenuation_radius),
+        cmocka_unit_test(test_spot_light_beam_edges),
+        cmocka_unit_test(test_light_in_scaled_system),
+        cmocka_unit_test(test_directional_scope_and_headlight),
+        cmocka_unit_test(test_fog_linear_and_exponential),
+        cmocka_unit_test(test_eight_lights),
+        cmocka_unit_test(test_unlit),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
