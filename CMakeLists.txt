@@ -58,6 +58,7 @@ add_library(vrml_nodes STATIC
   src/nodes/mesh_grid.c
   src/nodes/mesh_lines.c
   src/nodes/mesh_primitives.c
+  src/nodes/mesh_weld.c
   src/nodes/time_sensor.c
   src/nodes/triangulate.c)
 target_link_libraries(vrml_nodes PUBLIC vrml_events)

@@ -468,7 +468,8 @@ static void test_crease_angle_cube(void **state)
      * averages its three faces: (1,1,1)/sqrt 3 at (1,1,1) */
     cube("creaseAngle 3.14", &m);
     check_consistent(&m);
-    assert_int_equal(count_at(&m, 1, 1, 1), 3);
+    /* the three corners there are equal now, and welded into one */
+    assert_int_equal(count_at(&m, 1, 1, 1), 1);
     for (uint32_t v = 0; v < m.vertex_count; v++) {
         const float *p = pos(&m, v);
         near3(nrm(&m, v), p[0] * r3, p[1] * r3, p[2] * r3);
@@ -480,7 +481,7 @@ static void test_crease_angle_cube(void **state)
     assert_int_equal(count_normals(&m, r3, r3, r3), 0);
     mesh_free(&m);
     cube("creaseAngle 1.6", &m);
-    assert_int_equal(count_normals(&m, r3, r3, r3), 3);
+    assert_int_equal(count_normals(&m, r3, r3, r3), 1); /* welded */
     mesh_free(&m);
 }
 
@@ -937,7 +938,7 @@ static void test_bad_indices_skipped(void **state)
           &m);
     assert_int_equal(triangle_count(&m), 2);
     assert_null(m.colors);
-    assert_int_equal(count_normals(&m, 0, 0, 1), 6);
+    assert_int_equal(count_normals(&m, 0, 0, 1), 4); /* 4 points, welded */
     mesh_free(&m);
 
     /* no coord at all: nothing to draw */

@@ -37,8 +37,10 @@ bool mesh_build(const Node *geometry, Mesh *out)
         return false;
     for (size_t k = 0; k < sizeof mesh_builders / sizeof mesh_builders[0]; k++)
         if (strcmp(n->type->name, mesh_builders[k].type) == 0) {
-            if (mesh_builders[k].build(n, out))
+            if (mesh_builders[k].build(n, out)) {
+                mesh_weld(out);
                 return true;
+            }
             mesh_free(out);
             return false;
         }

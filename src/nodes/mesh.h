@@ -73,6 +73,9 @@ typedef struct {
  * are skipped, never read out of bounds. */
 bool mesh_build(const Node *geometry, Mesh *out);
 void mesh_free(Mesh *m);
+/* Merges vertices whose attributes are bit-identical (mesh_build does it
+ * before it returns); indices are rewritten, order is kept. */
+void mesh_weld(Mesh *m);
 
 /* ---- For the builders in mesh_*.c only (shared helpers, mesh.c) ---- */
 

@@ -2,6 +2,7 @@
 #include "renderer.h"
 
 #include "../nodes/mesh.h"
+#include "../core/name_map.h"
 #include "gl.h"
 #include "light_params.h"
 #include "shaders.h"
@@ -31,8 +32,19 @@ typedef struct {
     int components;
 } GpuTexture;
 
+/* A linked program and its uniform locations, looked up once per name:
+ * thousands of shapes a frame set the same few dozen uniforms. */
+typedef struct {
+    GLuint id;
+    NameMap locations; /* name -> location + 2 (0 means not looked up) */
+} Program;
+
 struct Renderer {
-    GLuint shape_program, background_program, empty_vao;
+    Program shape, background;
+    GLuint empty_vao;
+    const Node **index_keys; /* geometry node -> its slot in meshes, open */
+    size_t *index_slots;     /* addressing; rebuilt when slots move */
+    size_t index_cap;
     GpuMesh *meshes;
     size_t nmeshes, meshes_cap;
     GpuTexture *textures;
@@ -89,10 +101,12 @@ Renderer *renderer_new(char *err, size_t errn)
         snprintf(err, errn, "out of memory");
         return NULL;
     }
-    r->shape_program = link_program(shape_vertex_shader, shape_fragment_shader, err, errn);
-    r->background_program = r->shape_program
+    name_map_init(&r->shape.locations);
+    name_map_init(&r->background.locations);
+    r->shape.id = link_program(shape_vertex_shader, shape_fragment_shader, err, errn);
+    r->background.id = r->shape.id
         ? link_program(background_vertex_shader, background_fragment_shader, err, errn) : 0;
-    if (!r->background_program) {
+    if (!r->background.id) {
         renderer_free(r);
         return NULL;
     }
@@ -116,10 +130,14 @@ void renderer_free(Renderer *r)
         glDeleteTextures(1, &r->textures[k].id);
     free(r->meshes);
     free(r->textures);
-    if (r->shape_program)
-        glDeleteProgram(r->shape_program);
-    if (r->background_program)
-        glDeleteProgram(r->background_program);
+    free(r->index_keys);
+    free(r->index_slots);
+    if (r->shape.id)
+        glDeleteProgram(r->shape.id);
+    if (r->background.id)
+        glDeleteProgram(r->background.id);
+    name_map_free(&r->shape.locations);
+    name_map_free(&r->background.locations);
     if (r->empty_vao)
         glDeleteVertexArrays(1, &r->empty_vao);
     free(r);
@@ -155,15 +173,50 @@ static uint32_t geometry_signature(const Node *g)
     return s;
 }
 
+/* The mesh index: thousands of shapes must not search the cache. The
+ * map is internal; its order reaches nothing. */
+static size_t index_pos(const Renderer *r, const Node *g)
+{
+    size_t k = (size_t)(((uintptr_t)g >> 4) * 0x9E3779B97F4A7C15ull) & (r->index_cap - 1);
+    while (r->index_keys[k] && r->index_keys[k] != g)
+        k = (k + 1) & (r->index_cap - 1);
+    return k;
+}
+
+static bool index_rebuild(Renderer *r)
+{
+    size_t cap = 64;
+    while (cap < r->nmeshes * 2 + 2)
+        cap *= 2;
+    const Node **keys = calloc(cap, sizeof *keys);
+    size_t *slots = calloc(cap, sizeof *slots);
+    if (!keys || !slots) {
+        free(keys);
+        free(slots);
+        return false;
+    }
+    free(r->index_keys);
+    free(r->index_slots);
+    r->index_keys = keys;
+    r->index_slots = slots;
+    r->index_cap = cap;
+    for (size_t k = 0; k < r->nmeshes; k++) {
+        size_t p = index_pos(r, r->meshes[k].geometry);
+        keys[p] = r->meshes[k].geometry;
+        slots[p] = k;
+    }
+    return true;
+}
+
 static GpuMesh *mesh_for(Renderer *r, const Node *g)
 {
     uint32_t sig = geometry_signature(g);
     GpuMesh *slot = NULL;
-    for (size_t k = 0; k < r->nmeshes; k++)
-        if (r->meshes[k].geometry == g) {
-            slot = &r->meshes[k];
-            break;
-        }
+    if (r->index_cap) {
+        size_t p = index_pos(r, g);
+        if (r->index_keys[p])
+            slot = &r->meshes[r->index_slots[p]];
+    }
     if (slot && slot->signature == sig) {
         slot->used = true;
         return slot;
@@ -183,6 +236,18 @@ static GpuMesh *mesh_for(Renderer *r, const Node *g)
             r->meshes_cap = cap;
         }
         slot = &r->meshes[r->nmeshes++];
+        slot->geometry = g;
+        if (r->nmeshes * 2 + 2 > r->index_cap) {
+            if (!index_rebuild(r)) {
+                r->nmeshes--;
+                mesh_free(&m);
+                return NULL;
+            }
+        } else {
+            size_t p = index_pos(r, g);
+            r->index_keys[p] = g;
+            r->index_slots[p] = (size_t)(slot - r->meshes);
+        }
     } else {
         drop_mesh(slot);
     }
@@ -300,16 +365,24 @@ double renderer_vertical_fov(const Frame *f, int width, int height)
     return 2.0 * atan(tan(fov / 2.0) * (double)height / (double)width);
 }
 
-static GLint loc(GLuint p, const char *name) { return glGetUniformLocation(p, name); }
+static GLint loc(Program *p, const char *name)
+{
+    intptr_t v = (intptr_t)name_map_get(&p->locations, name);
+    if (v)
+        return (GLint)(v - 2);
+    GLint l = glGetUniformLocation(p->id, name);
+    name_map_put(&p->locations, name, (void *)(intptr_t)(l + 2));
+    return l;
+}
 
-static void set_vec3(GLuint p, const char *name, const float *v) { glUniform3fv(loc(p, name), 1, v); }
+static void set_vec3(Program *p, const char *name, const float *v) { glUniform3fv(loc(p, name), 1, v); }
 
 static void uniform_array_name(char *buf, size_t n, const char *base, int k)
 {
     snprintf(buf, n, "%s[%d]", base, k);
 }
 
-static void set_array_vec3(GLuint p, const char *base, int k, const double *v)
+static void set_array_vec3(Program *p, const char *base, int k, const double *v)
 {
     char name[64];
     uniform_array_name(name, sizeof name, base, k);
@@ -317,7 +390,7 @@ static void set_array_vec3(GLuint p, const char *base, int k, const double *v)
     glUniform3fv(loc(p, name), 1, f);
 }
 
-static void set_array_float(GLuint p, const char *base, int k, double v)
+static void set_array_float(Program *p, const char *base, int k, double v)
 {
     char name[64];
     uniform_array_name(name, sizeof name, base, k);
@@ -332,7 +405,7 @@ static void affine_to_float(const Affine *a, float m[16])
 }
 
 /* One light's uniforms: the parameters the CPU reference uses too. */
-static void upload_light(GLuint p, int k, const Light *l)
+static void upload_light(Program *p, int k, const Light *l)
 {
     char name[64];
     uniform_array_name(name, sizeof name, "u_light_kind", k);
@@ -357,7 +430,7 @@ static bool is_directional(const LightItem *li) { return strcmp(li->node->type->
 
 /* The lights of one shape: the headlight, the DirectionalLights in its
  * scope, every Point and SpotLight (their radius is tested per pixel). */
-static void set_lights(GLuint p, const Frame *f, const DrawItem *d)
+static void set_lights(Program *p, const Frame *f, const DrawItem *d)
 {
     int k = 0;
     Light l;
@@ -398,7 +471,7 @@ static void texture_matrix(const Node *tt, float out[9])
         out[k] = (float)m[k];
 }
 
-static void set_fog(GLuint p, const Frame *f)
+static void set_fog(Program *p, const Frame *f)
 {
     Fog fog;
     fog_params(f, &fog);
@@ -428,7 +501,7 @@ static int back_to_front(const void *a, const void *b)
 }
 
 /* Material, Color and texture uniforms (Tables 2-5, 2-6). */
-static bool set_appearance(Renderer *r, GLuint p, const DrawItem *d, const GpuMesh *m)
+static bool set_appearance(Renderer *r, Program *p, const DrawItem *d, const GpuMesh *m)
 {
     const Node *material = d->appearance ? typed_node(d->appearance, "material", "Material") : NULL;
     const Node *texture = d->appearance ? field_node(d->appearance, "texture") : NULL;
@@ -468,8 +541,8 @@ static void draw_background(Renderer *r, const Frame *f, const Mat4 *projection)
     const Node *bg = f->background;
     if (!bg)
         return;
-    GLuint p = r->background_program;
-    glUseProgram(p);
+    Program *p = &r->background;
+    glUseProgram(p->id);
     const Value *sky = node_field(bg, "skyColor"), *ground = node_field(bg, "groundColor");
     const Value *sa = node_field(bg, "skyAngle"), *ga = node_field(bg, "groundAngle");
     int ns = (int)(sky->u.mf.count < 16 ? sky->u.mf.count : 16);
@@ -568,8 +641,8 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
     mat4_perspective(&projection, renderer_vertical_fov(f, width, height), (double)width / height, near, far);
     draw_background(r, f, &projection);
     mat4_mul(&projection, &f->view, &vp);
-    GLuint p = r->shape_program;
-    glUseProgram(p);
+    Program *p = &r->shape;
+    glUseProgram(p->id);
     float m16[16];
     mat4_to_float(&vp, m16);
     glUniformMatrix4fv(loc(p, "u_view_projection"), 1, GL_FALSE, m16);
@@ -594,6 +667,9 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
     qsort(draws, n, sizeof *draws, back_to_front);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
+    bool lights_set = false;
+    const size_t *last_scope = NULL;
+    size_t last_count = 0;
     for (size_t k = 0; k < n; k++) {
         const DrawItem *d = draws[k].item;
         GpuMesh *m = draws[k].mesh;
@@ -613,7 +689,15 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
         float n9[9] = { (float)nm.m[0], (float)nm.m[1], (float)nm.m[2], (float)nm.m[4], (float)nm.m[5],
                         (float)nm.m[6], (float)nm.m[8], (float)nm.m[9], (float)nm.m[10] };
         glUniformMatrix3fv(loc(p, "u_normal_matrix"), 1, GL_FALSE, n9);
-        set_lights(p, f, d);
+        /* the lights change only with the DirectionalLights in scope */
+        const size_t *scope = f->scope_ids + d->scope_first;
+        if (!lights_set || d->scope_count != last_count ||
+            (d->scope_count && memcmp(scope, last_scope, d->scope_count * sizeof *scope) != 0)) {
+            set_lights(p, f, d);
+            lights_set = true;
+            last_scope = scope;
+            last_count = d->scope_count;
+        }
         /* 4.6.3.4: solid shapes cull back faces; others are lit on both
          * sides. A mirroring transform turns the winding around. */
         bool mirrored = mat4_det3(&d->model) < 0.0;
@@ -637,13 +721,19 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
     glDepthMask(GL_TRUE);
     free(draws);
     /* meshes of geometry no longer drawn are dropped */
+    bool moved = false;
     for (size_t k = 0; k < r->nmeshes;) {
         if (!r->meshes[k].used) {
             drop_mesh(&r->meshes[k]);
             r->meshes[k] = r->meshes[--r->nmeshes];
+            moved = true;
         } else {
             k++;
         }
+    }
+    if (moved && !index_rebuild(r)) {
+        snprintf(err, errn, "out of memory");
+        return false;
     }
     GLenum e = glGetError();
     if (e != GL_NO_ERROR) {

@@ -1,0 +1,186 @@
+#define _POSIX_C_SOURCE 200809L /* clock_gettime, open_memstream, mkdtemp */
+/* bench_snap: frames per second of `vrml snap` rendering at 640x480, and
+ * the time of one full snapshot (render + readback + PNG + log line).
+ *
+ *   bench_snap ANIMATED_WORLD [FRAMES]       (FRAMES defaults to 20)
+ *
+ * Worlds: (i) the animated demo given, advancing 0.1 s a frame; (ii) a
+ * generated IndexedFaceSet of 1,000,000 triangles lit by 8 PointLights;
+ * (iii) 10,000 generated Shapes (boxes on a grid). After one warm-up
+ * frame (which builds the meshes) it prints the median time of a frame
+ * (frame_collect + draw + glFinish) and of a full snapshot. */
+#include "../src/core/parser.h"
+#include "../src/events/world.h"
+#include "../src/nodes/catalog.h"
+#include "../src/render/context.h"
+#include "../src/render/gl.h"
+#include "../src/render/renderer.h"
+#include "../src/render/snapshot.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#define W 640
+#define H 480
+
+static double seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static char *big_mesh_world(size_t *len)
+{
+    char *buf;
+    FILE *f = open_memstream(&buf, len);
+    fputs("#VRML V2.0 utf8\nViewpoint { position 0 0 12 }\nNavigationInfo { headlight FALSE }\n", f);
+    for (int k = 0; k < 8; k++)
+        fprintf(f, "PointLight { location %d %d 3 color %g %g %g intensity 0.4 }\n", (k % 4) * 4 - 6, (k / 4) * 6 - 3,
+                0.5 + 0.5 * (k & 1), 0.5 + 0.25 * (k & 2), 0.5 + 0.125 * (k & 4));
+    fputs("Shape { appearance Appearance { material Material { specularColor 1 1 1 shininess 0.3 } }\n"
+          "geometry IndexedFaceSet { creaseAngle 1 coord Coordinate { point [\n", f);
+    const int nx = 1000, ny = 500; /* 1000 x 500 quads = 1,000,000 triangles */
+    for (int j = 0; j <= ny; j++)
+        for (int i = 0; i <= nx; i++)
+            fprintf(f, "%.4f %.4f %.4f,\n", i * 16.0 / nx - 8.0, j * 8.0 / ny - 4.0,
+                    0.3 * ((i * 7 + j * 3) % 11) / 11.0);
+    fputs("] } coordIndex [\n", f);
+    for (int j = 0; j < ny; j++)
+        for (int i = 0; i < nx; i++) {
+            int a = j * (nx + 1) + i, b = a + 1, c = a + nx + 2, d = a + nx + 1;
+            fprintf(f, "%d %d %d -1 %d %d %d -1\n", a, b, c, a, c, d);
+        }
+    fputs("] } }\n", f);
+    fclose(f);
+    return buf;
+}
+
+static char *many_shapes_world(size_t *len)
+{
+    char *buf;
+    FILE *f = open_memstream(&buf, len);
+    fputs("#VRML V2.0 utf8\nViewpoint { position 0 0 120 }\n"
+          "DirectionalLight { direction -1 -1 -1 }\nPointLight { location 0 0 20 radius 200 }\n", f);
+    for (int k = 0; k < 10000; k++)
+        fprintf(f, "Transform { translation %d %d 0 children Shape { appearance Appearance { material Material "
+                   "{ diffuseColor %g %g 0.5 } } geometry Box { size 0.8 0.8 0.8 } } }\n",
+                k % 100 - 50, k / 100 - 50, (k % 100) / 100.0, (k / 100) / 100.0);
+    fclose(f);
+    return buf;
+}
+
+static void run(const Registry *reg, const char *name, const char *text, size_t len, int frames,
+                OffscreenContext *ctx, const char *dir)
+{
+    DiagList d;
+    diag_init(&d);
+    Scene *s = vrml_parse_memory(reg, name, text, len, &d);
+    if (!s) {
+        diag_print(&d, stderr);
+        exit(1);
+    }
+    diag_free(&d);
+    SimClock clock;
+    sim_clock_init(&clock, 0);
+    World *w = world_new(s, &clock.base);
+    char err[1024];
+    Renderer *r = renderer_new(err, sizeof err);
+    if (!w || !r) {
+        fprintf(stderr, "%s\n", err);
+        exit(1);
+    }
+    double *ft = malloc(sizeof(double) * (size_t)frames), *st = malloc(sizeof(double) * (size_t)frames);
+    unsigned char *rgb = malloc(W * H * 3);
+    char path[300];
+    snprintf(path, sizeof path, "%s/snapshots.jsonl", dir);
+    FILE *jsonl = fopen(path, "w");
+    SnapshotSink sink = { dir, jsonl, NULL };
+    for (int k = -1; k < frames; k++) {
+        sim_clock_set(&clock, (k + 1) * 0.1);
+        world_tick(w);
+        double t0 = seconds();
+        Frame f;
+        frame_collect(s, NULL, &f);
+        renderer_draw(r, &f, W, H, err, sizeof err);
+        glFinish();
+        double t1 = seconds();
+        frame_free(&f);
+        double t2 = seconds();
+        snapshot_take(r, ctx, &sink, 0, (k + 1) * 0.1, w, s, NULL, W, H, 1, rgb, err, sizeof err);
+        double t3 = seconds();
+        if (k >= 0) {
+            ft[k] = t1 - t0;
+            st[k] = t3 - t2;
+        }
+    }
+    fclose(jsonl);
+    qsort(ft, (size_t)frames, sizeof *ft, cmp_double);
+    qsort(st, (size_t)frames, sizeof *st, cmp_double);
+    printf("%s: median frame %.1f ms (%.1f fps), median full snapshot %.1f ms, of %d frames\n", name,
+           ft[frames / 2] * 1e3, 1.0 / ft[frames / 2], st[frames / 2] * 1e3, frames);
+    free(ft);
+    free(st);
+    free(rgb);
+    renderer_free(r);
+    world_free(w);
+    scene_free(s);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        fprintf(stderr, "usage: bench_snap ANIMATED_WORLD [FRAMES]\n");
+        return 2;
+    }
+    int frames = argc > 2 ? atoi(argv[2]) : 20;
+    if (frames < 1)
+        frames = 1;
+    Registry reg;
+    DiagList d;
+    registry_init(&reg);
+    diag_init(&d);
+    catalog_register(&reg, &d);
+    char err[512];
+    OffscreenContext *ctx = offscreen_new(W, H, err, sizeof err);
+    if (!ctx) {
+        fprintf(stderr, "%s\n", err);
+        return 1;
+    }
+    char dir[] = "/tmp/vrml-bench-snap-XXXXXX";
+    if (!mkdtemp(dir))
+        return 1;
+    FILE *in = fopen(argv[1], "rb");
+    if (!in)
+        return 1;
+    static char demo[1 << 20];
+    size_t n = fread(demo, 1, sizeof demo, in);
+    fclose(in);
+    run(&reg, "(i) animated demo", demo, n, frames, ctx, dir);
+    size_t len;
+    char *text = big_mesh_world(&len);
+    run(&reg, "(ii) 1,000,000 triangles, 8 lights", text, len, frames, ctx, dir);
+    free(text);
+    text = many_shapes_world(&len);
+    run(&reg, "(iii) 10,000 Shapes", text, len, frames, ctx, dir);
+    free(text);
+    char cleanup[400];
+    snprintf(cleanup, sizeof cleanup, "%s/0000.png", dir);
+    unlink(cleanup);
+    snprintf(cleanup, sizeof cleanup, "%s/snapshots.jsonl", dir);
+    unlink(cleanup);
+    rmdir(dir);
+    offscreen_free(ctx);
+    registry_free(&reg);
+    diag_free(&d);
+    return 0;
+}
