@@ -40,6 +40,7 @@ add_library(vrml_core STATIC
 target_link_libraries(vrml_core PUBLIC ZLIB::ZLIB m)
 
 add_library(vrml_events STATIC
+  src/events/bindable.c
   src/events/cascade.c
   src/events/clock.c
   src/events/timeline.c
@@ -49,6 +50,7 @@ target_link_libraries(vrml_events PUBLIC vrml_core)
 
 add_library(vrml_nodes STATIC
   src/nodes/behaviours.c
+  src/nodes/bindables.c
   src/nodes/catalog.c
   src/nodes/grouping.c
   src/nodes/interpolators.c

@@ -60,7 +60,7 @@ static void test_every_corpus_world_snaps(void **state)
         for (int k = 0; k < 2 && ok; k++) {
             sim_clock_set(&clock, k);
             world_tick(w);
-            ok = snapshot_take(r, ctx, &sink, k, k, w, s, NULL, W, H, 1, rgb, err, sizeof err);
+            ok = snapshot_take(r, ctx, &sink, k, k, w, s, W, H, 1, rgb, err, sizeof err);
             char png[300];
             snprintf(png, sizeof png, "%s/%04d.png", dir, k);
             ok = ok && access(png, R_OK) == 0;

@@ -317,6 +317,30 @@ static void test_unlit(void **state)
             &s, NULL, 0, NULL);
 }
 
+/* The bound Viewpoint sets the eye, in its own coordinate system. */
+static void test_bound_viewpoint(void **state)
+{
+    (void)state;
+    Parsed p;
+    parsed_text(&p, "#VRML V2.0 utf8\nDEF V1 Viewpoint { position 0 0 10 }\n"
+                    "Transform { translation 1 2 3 children DEF V2 Viewpoint { position 0 5 10 } }\n"
+                    "Switch { choice DEF V3 Viewpoint { position 7 0 0 } }\n");
+    assert_non_null(p.scene);
+    Frame f;
+    assert_true(frame_collect(p.scene, NULL, &f)); /* no World: the first */
+    assert_true(f.eye[0] == 0 && f.eye[1] == 0 && f.eye[2] == 10);
+    frame_free(&f);
+    Bound b = { ((Node **)field_of(top_node(p.scene, 1), "children")->u.mf.data)[0], NULL, NULL, NULL };
+    assert_true(frame_collect(p.scene, &b, &f));
+    assert_true(f.eye[0] == 1 && f.eye[1] == 7 && f.eye[2] == 13); /* (0,5,10) + (1,2,3) */
+    frame_free(&f);
+    b.viewpoint = ((Node **)field_of(top_node(p.scene, 2), "choice")->u.mf.data)[0];
+    assert_true(frame_collect(p.scene, &b, &f)); /* bound inside an unchosen Switch child */
+    assert_true(f.eye[0] == 7 && f.eye[1] == 0 && f.eye[2] == 0);
+    frame_free(&f);
+    parsed_free(&p);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -328,6 +352,7 @@ int main(void)
         cmocka_unit_test(test_fog_linear_and_exponential),
         cmocka_unit_test(test_eight_lights),
         cmocka_unit_test(test_unlit),
+        cmocka_unit_test(test_bound_viewpoint),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -164,6 +164,19 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
                 world_send(w, tl.items[k].node, tl.items[k].field, &tl.items[k].value, tl.items[k].t);
         }
     }
+    if (viewpoint) {
+        /* --viewpoint NAME: that Viewpoint gets set_bind TRUE as the world
+         * starts, after the file's first one was bound (4.6.10) */
+        Node *vp = world_find(w, viewpoint);
+        if (!vp || strcmp(vp->type->name, "Viewpoint") != 0) {
+            fprintf(stderr, "vrml snap: no Viewpoint named '%s'\n", viewpoint);
+            goto cleanup;
+        }
+        Value on;
+        value_init(&on, VT_SFBool);
+        on.u.b = true;
+        world_send(w, vp, node_type_field(vp->type, "set_bind"), &on, -INFINITY);
+    }
     if (snaps.nat == 0) {
         fprintf(stderr, "vrml snap: nothing to snap: give --at, --every with --until, or 'AT snap' lines\n");
         goto cleanup;
@@ -215,7 +228,7 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
         sim_clock_set(&clock, ticks[k]);
         world_tick(w);
         while (next < snaps.nat && snaps.at[next] == ticks[k]) {
-            if (!snapshot_take(r, ctx, &sink, (int)next, ticks[k], w, scene, viewpoint, width, height, ss,
+            if (!snapshot_take(r, ctx, &sink, (int)next, ticks[k], w, scene, width, height, ss,
                                rgb, err, sizeof err)) {
                 fprintf(stderr, "vrml snap: %s\n", err);
                 goto cleanup;

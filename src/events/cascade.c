@@ -1,6 +1,8 @@
 /* The event cascade and the frame phases (4.10.3-4.10.5, 4.11). */
 #include "world_internal.h"
 
+#include "bindable.h"
+
 #include <stdlib.h>
 #include <string.h>
 
@@ -150,10 +152,24 @@ void world_tick(World *w)
 {
     /* 1. the frame's timestamp; a new one starts a new round of 4.10.4 */
     double now = clock_now(w->clock);
-    if (!w->started || now != w->now)
+    bool first = !w->started;
+    if (first || now != w->now)
         w->epoch++;
     w->started = true;
     w->now = now;
+    if (first) {
+        /* 4.6.10 rule 4: the first node of each bindable kind in the
+         * file is bound, and sends isBound TRUE */
+        bool done[BIND_KINDS] = { false };
+        for (size_t k = 0; k < w->scene->node_count; k++) {
+            Node *n = w->scene->nodes[k];
+            BindKind kind = bind_kind_of(n);
+            if (!n->is_template && kind != BIND_KINDS && !done[kind]) {
+                done[kind] = true;
+                world_bind(w, n, true);
+            }
+        }
+    }
     /* 2. events sent in from outside, each its own cascade, first to
      *    their eventIns */
     size_t done = 0;

@@ -174,6 +174,8 @@ void world_free(World *w)
     for (size_t k = 0; k < w->nown; k++)
         free(w->own_routes[k]);
     free(w->own_routes);
+    for (int k = 0; k < 4; k++)
+        free(w->bind[k].nodes);
     free(w->queue);
     free(w->pending);
     free(w->rt);

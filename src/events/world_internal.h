@@ -45,7 +45,13 @@ typedef struct {
     Value value;
 } Pending;
 
+typedef struct {
+    Node **nodes;            /* bottom to top */
+    size_t count, cap;
+} BindStack;
+
 struct World {
+    BindStack bind[4];       /* by BindKind (bindable.h) */
     Scene *scene;
     const Clock *clock;
     NodeRt *rt;              /* by node id */

@@ -52,7 +52,7 @@ static void transform_matrix(const Node *n, Mat4 *m)
 
 typedef struct {
     Frame *f;
-    const char *viewpoint_name;
+    const Bound *bound;
     bool viewer_known;  /* pass 2: eye is set, LOD and Billboard work */
     bool ok;
     size_t *stack;      /* directional lights in scope */
@@ -60,9 +60,12 @@ typedef struct {
     int nesting;
 } Walk;
 
-static void bind_first(const Node *n, const Mat4 *m, const Node **slot, Mat4 *model)
+/* Pass 1 finds the bound node (or, with no World, the first) and the
+ * transform it stands under. */
+static void bind_node(Walk *w, const Node *n, const Mat4 *m, const Node *want, const Node **slot, Mat4 *model)
 {
-    if (!*slot) {
+    bool match = w->bound ? n == want : !*slot;
+    if (match && !w->viewer_known) {
         *slot = n;
         if (model)
             *model = *m;
@@ -218,7 +221,9 @@ static void walk_node(Walk *w, const Node *raw, const Mat4 *parent)
     } else if (is_type(n, "Switch")) {
         const Value *choice = node_field(n, "choice");
         int32_t which = node_field(n, "whichChoice")->u.i;
-        if (which >= 0 && (size_t)which < choice->u.mf.count)
+        if (!w->viewer_known)
+            walk_children(w, choice, &m); /* a bound node may be in any */
+        else if (which >= 0 && (size_t)which < choice->u.mf.count)
             walk_node(w, ((Node *const *)choice->u.mf.data)[which], &m);
     } else if (is_type(n, "LOD")) {
         if (w->viewer_known) {
@@ -239,15 +244,13 @@ static void walk_node(Walk *w, const Node *raw, const Mat4 *parent)
                 f->lights[f->nlights++] = (LightItem){ n, m };
         }
     } else if (is_type(n, "Viewpoint")) {
-        const char *want = w->viewpoint_name;
-        if (!w->viewer_known && (!want || (n->name && strcmp(n->name, want) == 0)))
-            bind_first(n, &m, &f->viewpoint, &f->viewpoint_model);
+        bind_node(w, n, &m, w->bound ? w->bound->viewpoint : NULL, &f->viewpoint, &f->viewpoint_model);
     } else if (is_type(n, "NavigationInfo")) {
-        bind_first(n, &m, &f->navigation, NULL);
+        bind_node(w, n, &m, w->bound ? w->bound->navigation : NULL, &f->navigation, NULL);
     } else if (is_type(n, "Background")) {
-        bind_first(n, &m, &f->background, &f->background_model);
+        bind_node(w, n, &m, w->bound ? w->bound->background : NULL, &f->background, &f->background_model);
     } else if (is_type(n, "Fog")) {
-        bind_first(n, &m, &f->fog, &f->fog_model);
+        bind_node(w, n, &m, w->bound ? w->bound->fog : NULL, &f->fog, &f->fog_model);
     }
     w->nesting--;
 }
@@ -294,11 +297,26 @@ static void walk_all(Walk *w, const Scene *s)
     free(roots);
 }
 
-bool frame_collect(const Scene *s, const char *viewpoint_name, Frame *frame)
+bool frame_collect(const Scene *s, const Bound *bound, Frame *frame)
 {
     memset(frame, 0, sizeof *frame);
-    Walk w = { .f = frame, .viewpoint_name = viewpoint_name, .ok = true };
+    mat4_identity(&frame->viewpoint_model);
+    mat4_identity(&frame->background_model);
+    mat4_identity(&frame->fog_model);
+    Walk w = { .f = frame, .bound = bound, .ok = true };
     walk_all(&w, s); /* pass 1: the bound nodes */
+    if (bound) {
+        /* bound but not on a drawn path (a later body node of a PROTO
+         * instance): it still applies, in the world's coordinates */
+        if (!frame->viewpoint)
+            frame->viewpoint = bound->viewpoint;
+        if (!frame->navigation)
+            frame->navigation = bound->navigation;
+        if (!frame->background)
+            frame->background = bound->background;
+        if (!frame->fog)
+            frame->fog = bound->fog;
+    }
     place_viewer(frame);
     w.viewer_known = true;
     walk_all(&w, s); /* pass 2: what is drawn, and lights */

@@ -1,7 +1,7 @@
 /* What a frame shows, read from the scene's current field values: the
  * shapes with their world transforms and the lights in their scope, the
- * bound Viewpoint, NavigationInfo, Background and Fog (4.6.10: the first
- * of each in the file, or the Viewpoint named), and every light.
+ * bound Viewpoint, NavigationInfo, Background and Fog with their
+ * transforms, and every light.
  *
  * Scoping (4.6.6): a DirectionalLight lights its parent group's subtree;
  * PointLight and SpotLight light everything within their radius. Switch
@@ -41,9 +41,13 @@ typedef struct {
     Mat4 view;           /* world -> eye */
 } Frame;
 
-/* Fills frame; viewpoint_name selects a Viewpoint by DEF name (NULL: the
- * first). Returns false when out of memory. */
-bool frame_collect(const Scene *s, const char *viewpoint_name, Frame *frame);
+/* The bound nodes (4.6.10): from the World's stacks (NULL where a stack
+ * is empty: the type's defaults apply). */
+typedef struct { const Node *viewpoint, *navigation, *background, *fog; } Bound;
+
+/* Fills frame. bound NULL takes the first node of each kind in the file,
+ * for callers without a World. Returns false when out of memory. */
+bool frame_collect(const Scene *s, const Bound *bound, Frame *frame);
 void frame_free(Frame *frame);
 
 /* The node that stands for n: the first body node of a PROTO instance,

@@ -1,6 +1,7 @@
 /* Snapshot files: PNG plus one JSON line. */
 #include "snapshot.h"
 
+#include "../events/bindable.h"
 #include "context.h"
 #include "gl.h"
 #include "image_io.h"
@@ -235,11 +236,13 @@ static void to_rgb(const unsigned char *rgba, int w, int h, int ss, unsigned cha
 }
 
 bool snapshot_take(Renderer *r, OffscreenContext *ctx, const SnapshotSink *sink, int index,
-                   double t, World *w, const Scene *s, const char *viewpoint, int width,
-                   int height, int ss, unsigned char *rgb, char *err, size_t errn)
+                   double t, World *w, const Scene *s, int width, int height, int ss,
+                   unsigned char *rgb, char *err, size_t errn)
 {
     Frame f;
-    if (!frame_collect(s, viewpoint, &f)) {
+    Bound bound = { world_bound(w, BIND_VIEWPOINT), world_bound(w, BIND_NAVIGATION),
+                    world_bound(w, BIND_BACKGROUND), world_bound(w, BIND_FOG) };
+    if (!frame_collect(s, &bound, &f)) {
         frame_free(&f);
         snprintf(err, errn, "out of memory");
         return false;

@@ -27,9 +27,9 @@ typedef struct OffscreenContext OffscreenContext;
 /* Draws the scene as it is now into the offscreen context (width*ss x
  * height*ss; ss 2 is --aa, a fixed 2x2 box filter), reads it back into
  * rgb (width*height*3 bytes, rows top to bottom) and writes snapshot
- * `index` to the sink. */
+ * `index` to the sink. The bound nodes are the World's (4.6.10). */
 bool snapshot_take(Renderer *r, OffscreenContext *ctx, const SnapshotSink *sink, int index,
-                   double t, World *w, const Scene *s, const char *viewpoint, int width,
-                   int height, int ss, unsigned char *rgb, char *err, size_t errn);
+                   double t, World *w, const Scene *s, int width, int height, int ss,
+                   unsigned char *rgb, char *err, size_t errn);
 
 #endif

@@ -1,0 +1,93 @@
+/* Binding stacks (4.6.10). The top of a stack is the bound node; the
+ * first node of each kind in the file is bound when the world starts
+ * (rule 4, world_tick's first frame). */
+#include "bindable.h"
+
+#include "world_internal.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+BindKind bind_kind_of(const Node *n)
+{
+    static const char *const names[BIND_KINDS] = { "Background", "Fog", "NavigationInfo", "Viewpoint" };
+    for (int k = 0; k < BIND_KINDS; k++)
+        if (strcmp(n->type->name, names[k]) == 0)
+            return (BindKind)k;
+    return BIND_KINDS;
+}
+
+static void send_bound(World *w, Node *n, bool bound)
+{
+    Value v;
+    value_init(&v, VT_SFBool);
+    v.u.b = bound;
+    int k = node_type_field(n->type, "isBound");
+    if (k >= 0) {
+        n->values[k] = v;
+        world_emit(w, n, k, &v);
+    }
+    int bt = node_type_field(n->type, "bindTime"); /* Viewpoint only */
+    if (bt >= 0) {
+        Value t;
+        value_init(&t, VT_SFTime);
+        t.u.t = world_now(w);
+        n->values[bt] = t;
+        world_emit(w, n, bt, &t);
+    }
+}
+
+static int stack_index(const BindStack *s, const Node *n)
+{
+    for (size_t k = 0; k < s->count; k++)
+        if (s->nodes[k] == n)
+            return (int)k;
+    return -1;
+}
+
+void world_bind(World *w, Node *n, bool bind)
+{
+    BindKind kind = bind_kind_of(n);
+    if (kind == BIND_KINDS)
+        return;
+    BindStack *s = &w->bind[kind];
+    int at = stack_index(s, n);
+    Node *top = s->count ? s->nodes[s->count - 1] : NULL;
+    if (bind) {
+        if (top == n)
+            return; /* rule 5b: already bound */
+        if (at < 0 && s->count == s->cap) {
+            size_t cap = s->cap ? s->cap * 2 : 4;
+            Node **a = realloc(s->nodes, cap * sizeof *a);
+            if (!a)
+                return;
+            s->nodes = a;
+            s->cap = cap;
+        }
+        if (at >= 0) {
+            memmove(&s->nodes[at], &s->nodes[at + 1], (s->count - (size_t)at - 1) * sizeof *s->nodes);
+            s->count--;
+        }
+        s->nodes[s->count++] = n;
+        /* rule 8: the old top's FALSE and the new top's TRUE, same time */
+        if (top)
+            send_bound(w, top, false);
+        send_bound(w, n, true);
+        return;
+    }
+    if (at < 0)
+        return; /* rule 7: not in the stack, ignored */
+    memmove(&s->nodes[at], &s->nodes[at + 1], (s->count - (size_t)at - 1) * sizeof *s->nodes);
+    s->count--;
+    if (top == n) {
+        send_bound(w, n, false);
+        if (s->count)
+            send_bound(w, s->nodes[s->count - 1], true);
+    }
+}
+
+Node *world_bound(const World *w, BindKind kind)
+{
+    const BindStack *s = &w->bind[kind];
+    return s->count ? s->nodes[s->count - 1] : NULL;
+}

@@ -1,0 +1,22 @@
+/* The binding stacks of Background, Fog, NavigationInfo and Viewpoint
+ * (4.6.10), one per type, kept by the World. */
+#ifndef VRML_BINDABLE_H
+#define VRML_BINDABLE_H
+
+#include "world.h"
+
+typedef enum { BIND_BACKGROUND, BIND_FOG, BIND_NAVIGATION, BIND_VIEWPOINT, BIND_KINDS } BindKind;
+
+/* The stack a node type belongs to, or BIND_KINDS for other types. */
+BindKind bind_kind_of(const Node *n);
+
+/* set_bind TRUE / FALSE (4.6.10 rules 5-7): moves the node to or from the
+ * top of its stack; the nodes that become or stop being bound send
+ * isBound (and a Viewpoint bindTime) now. */
+void world_bind(World *w, Node *n, bool bind);
+
+/* The bound node of a kind (top of its stack), or NULL when the stack is
+ * empty and the type's defaults apply. */
+Node *world_bound(const World *w, BindKind kind);
+
+#endif
