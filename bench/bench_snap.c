@@ -116,7 +116,7 @@ static void run(const Registry *reg, const char *name, const char *text, size_t 
         double t1 = seconds();
         frame_free(&f);
         double t2 = seconds();
-        snapshot_take(r, ctx, &sink, 0, (k + 1) * 0.1, w, s, NULL, W, H, 1, rgb, err, sizeof err);
+        snapshot_take(r, ctx, &sink, 0, (k + 1) * 0.1, w, s, W, H, 1, rgb, err, sizeof err);
         double t3 = seconds();
         if (k >= 0) {
             ft[k] = t1 - t0;
