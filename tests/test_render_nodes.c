@@ -4,6 +4,7 @@
  * which shape is there. */
 #include "test_util.h"
 
+#include "../src/events/bindable.h"
 #include "../src/render/collect.h"
 #include "../src/render/context.h"
 #include "../src/render/gl.h"
@@ -170,6 +171,88 @@ static void test_transparency_blends(void **state)
                  W / 2, H / 2, 128, 0, 128);
 }
 
+/* 4.6.10 / 6.53: the bound Viewpoint's position follows a route: a
+ * PositionInterpolator from (0 0 10) to (0 0 2) over a 4 s cycle puts the
+ * eye at (0 0 8) at t = 1 and at (0 0 6) at t = 2. */
+static void test_viewpoint_animated_by_route(void **state)
+{
+    (void)state;
+    Parsed p;
+    parsed_text(&p, "#VRML V2.0 utf8\nDEF V Viewpoint { position 0 0 10 }\n"
+                    "DEF T TimeSensor { cycleInterval 4 loop TRUE }\n"
+                    "DEF P PositionInterpolator { key [ 0 1 ] keyValue [ 0 0 10, 0 0 2 ] }\n"
+                    "ROUTE T.fraction_changed TO P.set_fraction\nROUTE P.value_changed TO V.set_position\n");
+    assert_non_null(p.scene);
+    SimClock clock;
+    sim_clock_init(&clock, 0);
+    World *w = world_new(p.scene, &clock.base);
+    assert_non_null(w);
+    static const double want[3] = { 10, 8, 6 };
+    for (int k = 0; k < 3; k++) {
+        sim_clock_set(&clock, k);
+        world_tick(w);
+        Bound b = { world_bound(w, BIND_VIEWPOINT), NULL, NULL, NULL };
+        assert_ptr_equal(b.viewpoint, top_node(p.scene, 0));
+        Frame f;
+        assert_true(frame_collect(p.scene, &b, &f));
+        assert_true(fabs(f.eye[2] - want[k]) < 1e-6);
+        frame_free(&f);
+    }
+    world_free(w);
+    parsed_free(&p);
+}
+
+/* A texture with alpha blends like a transparent Material, so it is
+ * drawn after the opaque shapes whatever the file order: the RGBA pixel
+ * (255, 0, 0, 128) over green gives (128, 127, 0). */
+static void test_alpha_texture_sorted(void **state)
+{
+    expect_pixel(*state,
+                 "#VRML V2.0 utf8\nViewpoint { position 0 0 5 }\n"
+                 "Transform { translation 0 0 2 children Shape { appearance Appearance {"
+                 " texture PixelTexture { image 1 1 4 0xFF000080 } } geometry Box {} } }\n"
+                 "Shape { geometry IndexedFaceSet { coord Coordinate { point [ -3 -3 0, 3 -3 0, 3 3 0, -3 3 0 ] }"
+                 " coordIndex [ 0 1 2 3 ] colorPerVertex FALSE color Color { color [ 0 1 0 ] } } }\n",
+                 W / 2, H / 2, 128, 127, 0);
+}
+
+/* 6.26: the distance is measured in the LOD's own coordinates: under
+ * scale 10 a viewer 10 away is 1 away, within range 5: level 0. */
+static void test_lod_in_local_coordinates(void **state)
+{
+    expect_pixel(*state,
+                 "#VRML V2.0 utf8\nViewpoint { position 0 0 10 }\n"
+                 "Transform { scale 10 10 10 children LOD { range [ 5 ] level [ " QUAD("1 0 0") " " QUAD("0 1 0") " ] } }\n",
+                 W / 2, H / 2, 255, 0, 0);
+}
+
+/* A group added inside itself (4.4.2.1 leaves it undefined): the picture
+ * is still drawn, in bounded time, each shape once. */
+static void test_cycle_in_graph(void **state)
+{
+    (void)state;
+    Parsed p;
+    parsed_text(&p, "#VRML V2.0 utf8\nDEF A Group { children [ DEF B Group {} DEF C Group {} Shape { geometry Box {} } ] }\n");
+    assert_non_null(p.scene);
+    SimClock clock;
+    sim_clock_init(&clock, 0);
+    World *w = world_new(p.scene, &clock.base);
+    Node *a = world_find(w, "A"), *b = world_find(w, "B"), *c = world_find(w, "C");
+    Value v;
+    value_init(&v, VT_MFNode);
+    v.u.mf.count = 1;
+    v.u.mf.data = &a;
+    world_send(w, b, node_type_field(b->type, "addChildren"), &v, 0);
+    world_send(w, c, node_type_field(c->type, "addChildren"), &v, 0);
+    world_tick(w);
+    Frame f;
+    assert_true(frame_collect(p.scene, NULL, &f));
+    assert_int_equal(f.count, 1);
+    frame_free(&f);
+    world_free(w);
+    parsed_free(&p);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -179,6 +262,10 @@ int main(void)
         cmocka_unit_test(test_background_sky),
         cmocka_unit_test(test_headlight_and_black),
         cmocka_unit_test(test_transparency_blends),
+        cmocka_unit_test(test_viewpoint_animated_by_route),
+        cmocka_unit_test(test_alpha_texture_sorted),
+        cmocka_unit_test(test_lod_in_local_coordinates),
+        cmocka_unit_test(test_cycle_in_graph),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -117,11 +117,12 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
             fprintf(stderr, "vrml snap: --every needs --until\n");
             goto done;
         }
-        size_t count = (size_t)floor(until / every + 1e-9) + 1;
-        if (count > 100000) {
-            fprintf(stderr, "vrml snap: more than 100000 snapshots\n");
+        double span = until / every;
+        if (until < 0.0 || !(span < 100000.0)) {
+            fprintf(stderr, "vrml snap: --until must be >= 0 and give at most 100000 snapshots\n");
             goto done;
         }
+        size_t count = (size_t)floor(span + 1e-9) + 1;
         for (size_t k = 0; k < count; k++)
             add_time(&snaps, (double)k * every);
     } else if (every < 0.0) {
@@ -211,13 +212,16 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
         goto cleanup;
     }
     /* every time the world must run at: the snapshots and the timeline */
-    size_t nticks = snaps.nat + tl.count;
+    /* the world always starts at time 0 (DESIGN 8), so a snapshot does
+     * not depend on which other times were asked for */
+    size_t nticks = snaps.nat + tl.count + 1;
     ticks = malloc(nticks * sizeof *ticks);
     if (!ticks)
         goto cleanup;
     memcpy(ticks, snaps.at, snaps.nat * sizeof *ticks);
     for (size_t k = 0; k < tl.count; k++)
         ticks[snaps.nat + k] = tl.items[k].t;
+    ticks[nticks - 1] = snaps.at[0] < 0.0 ? snaps.at[0] : 0.0;
     qsort(ticks, nticks, sizeof *ticks, compare_doubles);
     SnapshotSink sink = { out_dir, jsonl, (const char *const *)fields };
     bool progress = isatty(fileno(stderr)) && snaps.nat > 1;

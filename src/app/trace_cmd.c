@@ -81,12 +81,12 @@ int cmd_trace(const Registry *reg, int argc, char **argv)
     /* the count of ticks comes from a division with a small tolerance, so
      * "--until 0.3 --step 0.1" includes 0.3; each time is T0 + k*step */
     double span = (until - start) / step;
-    size_t ticks = span < 0 ? 1 : (size_t)floor(span + 1e-9) + 1;
-    if (ticks > 100000000) {
+    if (!(span < 1e8)) {
         fprintf(stderr, "vrml trace: more than 10^8 ticks; use a larger --step\n");
         rc = 2;
         goto done;
     }
+    size_t ticks = span < 0 ? 1 : (size_t)floor(span + 1e-9) + 1;
     size_t ntimes = ticks + tl.count;
     times = malloc(ntimes * sizeof *times);
     if (!times) {

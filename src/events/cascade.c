@@ -64,6 +64,10 @@ static void deliver(World *w, Node *n, int field, const Value *v)
             inner->in_epoch = w->epoch;
             deliver(w, t.node, t.field, v);
         }
+        /* an interface exposedField takes the value the inner members
+         * accept, when it comes back through IS (world_emit), not this one:
+         * an inner TimeSensor may ignore it (6.50) */
+        return;
     }
     const NodeBehaviour *b = n->type->behaviour;
     if (b && b->event_in && b->event_in(w, n, field, v))
@@ -82,9 +86,19 @@ void world_emit(World *w, Node *n, int field, const Value *v)
         const Route *r = f->routes[k];
         enqueue(w, r->to, r->to_field, r, v);
     }
-    /* an inner eventOut IS'd to the interface leaves the instance now */
-    for (uint32_t k = 0; k < f->nup; k++)
-        world_emit(w, f->up[k].node, f->up[k].field, v);
+    /* an inner eventOut IS'd to the interface leaves the instance now; an
+     * interface exposedField keeps it as its value */
+    for (uint32_t k = 0; k < f->nup; k++) {
+        Node *inst = f->up[k].node;
+        int iface = f->up[k].field;
+        Value copy;
+        if (inst->type->fields[iface].access == ACC_EXPOSED && value_copy(&copy, v)) {
+            value_free(&inst->values[iface]);
+            inst->values[iface] = copy;
+            inst->changes++;
+        }
+        world_emit(w, inst, iface, v);
+    }
     if (!w->in_cascade)
         run_cascade(w); /* a sensor's eventOut starts a cascade of its own */
 }

@@ -6,6 +6,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -95,7 +96,7 @@ static bool parse_line(World *w, char *line, TimelineEntry *e, char *err, size_t
     char *p = skip_space(line), *end;
     errno = 0;
     e->t = strtod(p, &end);
-    if (end == p || errno || (*end != ' ' && *end != '\t')) {
+    if (end == p || errno || !isfinite(e->t) || (*end != ' ' && *end != '\t')) {
         snprintf(err, n, "expected a time at the start of the line");
         return false;
     }
@@ -166,11 +167,17 @@ bool timeline_load(const char *path, World *w, Timeline *out, DiagList *diags)
         lineno++;
         /* '#' starts a comment at the start of a line or after white
          * space; inside a word it belongs to a label (Shape#3) */
-        for (char *h = line; (h = strchr(h, '#')); h++)
-            if (h == line || h[-1] == ' ' || h[-1] == '\t') {
+        bool quoted = false;
+        for (char *h = line; *h; h++) {
+            if (*h == '\\' && quoted && h[1])
+                h++; /* \" and \\ inside a string */
+            else if (*h == '"')
+                quoted = !quoted;
+            else if (*h == '#' && !quoted && (h == line || h[-1] == ' ' || h[-1] == '\t')) {
                 *h = '\0';
                 break;
             }
+        }
         char *nl = strchr(line, '\n');
         if (nl)
             *nl = '\0';

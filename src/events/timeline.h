@@ -1,7 +1,8 @@
 /* Timeline files for trace and snap: lines "AT set NODE.FIELD VALUE" (an
  * event into an eventIn or exposedField at time AT) and "AT snap" (the
  * render issue), and comments from a '#' at the start of a line or after
- * white space. NODE is a trace label (world_label), so "Shape#3" works. */
+ * white space, outside quoted strings. NODE is a trace label
+ * (world_label), so "Shape#3" works. */
 #ifndef VRML_TIMELINE_H
 #define VRML_TIMELINE_H
 

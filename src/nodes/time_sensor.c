@@ -1,10 +1,15 @@
 /* TimeSensor (6.50) and the time-dependent node rules (4.6.9).
  *
- * Sampled at frames: at each tick an enabled sensor that is inactive
- * becomes active if it is running at `now` (now >= startTime, before a
- * stopTime > startTime, and looping or within the first cycle), so a
- * sensor that would have finished before the world was read sends
- * nothing. An active one emits, each as its own cascade and in this
+ * Sampled at frames. A sensor becomes due when the clock reaches its
+ * startTime (a tick at or after it, the tick before it being earlier),
+ * and stays due until it finishes. At load only a looping sensor that is
+ * running is due: 4.6.9 makes a node with default values inactive after
+ * reading, and a non-looping sensor whose startTime is the load time or
+ * earlier counts as finished, as it would in a browser whose clock is far
+ * past such times. An enabled due sensor is active while it is running at
+ * `now` (now >= startTime, before a stopTime > startTime, and looping or
+ * within the first cycle); enabled FALSE stops it, TRUE lets it run on
+ * within its cycle. An active one emits, each as its own cascade and in this
  * order: isActive TRUE (on becoming active), cycleTime (at activation and
  * when a new cycle begins), fraction_changed, time; then isActive FALSE
  * when it stops. Its final fraction_changed and time are evaluated at the
@@ -19,6 +24,9 @@ typedef struct {
     int cycle_interval, enabled, loop, start_time, stop_time;
     int cycle_time, fraction_changed, is_active, time;
     bool active;
+    bool due;           /* startTime reached, not finished (see above) */
+    bool ticked;        /* a tick has happened: last_tick is set */
+    double last_tick;
     double cycle_start; /* the beginning of the current cycle */
 } TimeSensorState;
 
@@ -100,6 +108,7 @@ static void finish(World *w, Node *n, TimeSensorState *s, double end)
     emit_fraction(w, n, s, fraction_at(n, s, end));
     emit_time(w, n, s->time, end);
     s->active = false;
+    s->due = false;
     emit_bool(w, n, s->is_active, false);
 }
 
@@ -117,11 +126,24 @@ static bool running_at(const Node *n, const TimeSensorState *s, double now)
 static void ts_tick(World *w, Node *n, double now)
 {
     TimeSensorState *s = world_state(w, n);
-    if (!s || !n->values[s->enabled].u.b)
+    if (!s)
+        return;
+    double start = fv(n, s->start_time);
+    if (!s->ticked)
+        s->due = n->values[s->loop].u.b && running_at(n, s, now);
+    else if (!s->due && start > s->last_tick && start <= now)
+        s->due = true;
+    s->ticked = true;
+    s->last_tick = now;
+    if (!n->values[s->enabled].u.b)
         return;
     if (!s->active) {
-        if (!running_at(n, s, now))
+        if (!s->due)
             return;
+        if (!running_at(n, s, now)) {
+            s->due = false; /* it ended while disabled */
+            return;
+        }
         s->active = true;
         s->cycle_start = cycle_begin(n, s, now);
         emit_bool(w, n, s->is_active, true);
@@ -130,7 +152,7 @@ static void ts_tick(World *w, Node *n, double now)
         emit_time(w, n, s->time, now);
         return;
     }
-    double start = fv(n, s->start_time), stop = fv(n, s->stop_time);
+    double stop = fv(n, s->stop_time);
     double end = INFINITY;
     if (!n->values[s->loop].u.b)
         end = s->cycle_start + fv(n, s->cycle_interval);
@@ -171,8 +193,10 @@ static bool ts_event_in(World *w, Node *n, int field, const Value *v)
         return false;
     }
     if (field == s->enabled && !v->u.b) {
-        /* 6.50: send the outputs at now, isActive FALSE, then disable */
+        /* 6.50: send the outputs at now, isActive FALSE, then disable; it
+         * stays due, so enabling it again lets it run on */
         finish(w, n, s, now);
+        s->due = true;
         world_set_field(w, n, field, v);
         return true;
     }

@@ -58,6 +58,9 @@ typedef struct {
     size_t *stack;      /* directional lights in scope */
     size_t depth, stack_cap;
     int nesting;
+    bool *on_path;      /* by node id: a node inside itself (addChildren
+                           of an ancestor, 4.4.2.1 undefined) is skipped */
+    size_t node_count;
 } Walk;
 
 /* Pass 1 finds the bound node (or, with no World, the first) and the
@@ -132,12 +135,13 @@ static const Node *lod_level(Walk *w, const Node *n, const Mat4 *m)
     size_t count = levels->u.mf.count;
     if (!count)
         return NULL;
-    double c[3] = { node_field(n, "center")->u.v[0], node_field(n, "center")->u.v[1],
-                    node_field(n, "center")->u.v[2] }, wc[3];
-    mat4_point(m, c, wc);
-    double d = sqrt((wc[0] - w->f->eye[0]) * (wc[0] - w->f->eye[0]) +
-                    (wc[1] - w->f->eye[1]) * (wc[1] - w->f->eye[1]) +
-                    (wc[2] - w->f->eye[2]) * (wc[2] - w->f->eye[2]));
+    /* the viewer in the LOD's own coordinates, scale included */
+    const float *c = node_field(n, "center")->u.v;
+    Mat4 inv;
+    double e[3] = { w->f->eye[0], w->f->eye[1], w->f->eye[2] };
+    if (mat4_invert(m, &inv))
+        mat4_point(&inv, w->f->eye, e);
+    double d = sqrt((c[0] - e[0]) * (c[0] - e[0]) + (c[1] - e[1]) * (c[1] - e[1]) + (c[2] - e[2]) * (c[2] - e[2]));
     const float *r = range->u.mf.data;
     size_t k = 0;
     while (k < range->u.mf.count && d >= r[k])
@@ -160,27 +164,31 @@ static void billboard_matrix(Walk *w, const Node *n, Mat4 *m)
     const float *ax = node_field(n, "axisOfRotation")->u.v;
     double a[3] = { ax[0], ax[1], ax[2] }, al = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
     if (al == 0.0) {
-        /* viewer-aligned: the viewer's axes in local coordinates */
-        Mat4 vinv, local;
-        if (!mat4_invert(&w->f->view, &vinv))
+        /* 6.6 viewer-aligned: local Z towards the viewer, Y as near the
+         * viewer's up as it can be, X = Y x Z */
+        Mat4 cam;
+        if (!mat4_invert(&w->f->view, &cam))
             return;
-        mat4_mul(&inv, &vinv, &local);
-        double z[3] = { 0, 0, 1 }, y[3] = { 0, 1, 0 }, lz[3], ly[3];
-        mat4_vector(&local, z, lz);
-        mat4_vector(&local, y, ly);
-        double lzl = sqrt(lz[0] * lz[0] + lz[1] * lz[1] + lz[2] * lz[2]);
-        double lyl = sqrt(ly[0] * ly[0] + ly[1] * ly[1] + ly[2] * ly[2]);
-        if (lzl == 0.0 || lyl == 0.0)
+        double up[3] = { 0, 1, 0 }, wu[3], lu[3];
+        mat4_vector(&cam, up, wu);
+        mat4_vector(&inv, wu, lu);
+        double zl = sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+        if (zl < 1e-12)
+            return;
+        double z[3] = { e[0] / zl, e[1] / zl, e[2] / zl };
+        double x[3] = { lu[1] * z[2] - lu[2] * z[1], lu[2] * z[0] - lu[0] * z[2], lu[0] * z[1] - lu[1] * z[0] };
+        double xl = sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+        if (xl < 1e-12)
             return;
         for (int k = 0; k < 3; k++)
-            lz[k] /= lzl, ly[k] /= lyl;
-        double lx[3] = { ly[1] * lz[2] - ly[2] * lz[1], ly[2] * lz[0] - ly[0] * lz[2], ly[0] * lz[1] - ly[1] * lz[0] };
+            x[k] /= xl;
+        double y[3] = { z[1] * x[2] - z[2] * x[1], z[2] * x[0] - z[0] * x[2], z[0] * x[1] - z[1] * x[0] };
         Mat4 r;
         mat4_identity(&r);
         for (int k = 0; k < 3; k++) {
-            r.m[k] = lx[k];
-            r.m[4 + k] = ly[k];
-            r.m[8 + k] = lz[k];
+            r.m[k] = x[k];
+            r.m[4 + k] = y[k];
+            r.m[8 + k] = z[k];
         }
         mat4_mul(m, &r, m);
         return;
@@ -204,8 +212,10 @@ static void billboard_matrix(Walk *w, const Node *n, Mat4 *m)
 static void walk_node(Walk *w, const Node *raw, const Mat4 *parent)
 {
     const Node *n = node_standing_for(raw);
-    if (!n || !w->ok || w->nesting > 1000)
+    if (!n || !w->ok || w->nesting > 1000 || (n->id < w->node_count && w->on_path[n->id]))
         return;
+    if (n->id < w->node_count)
+        w->on_path[n->id] = true;
     w->nesting++;
     Mat4 m = *parent;
     Frame *f = w->f;
@@ -253,6 +263,8 @@ static void walk_node(Walk *w, const Node *raw, const Mat4 *parent)
         bind_node(w, n, &m, w->bound ? w->bound->fog : NULL, &f->fog, &f->fog_model);
     }
     w->nesting--;
+    if (n->id < w->node_count)
+        w->on_path[n->id] = false;
 }
 
 /* The viewer: the Viewpoint's position and orientation in its coordinate
@@ -303,7 +315,10 @@ bool frame_collect(const Scene *s, const Bound *bound, Frame *frame)
     mat4_identity(&frame->viewpoint_model);
     mat4_identity(&frame->background_model);
     mat4_identity(&frame->fog_model);
-    Walk w = { .f = frame, .bound = bound, .ok = true };
+    Walk w = { .f = frame, .bound = bound, .ok = true, .node_count = s->node_count };
+    w.on_path = calloc(s->node_count ? s->node_count : 1, sizeof *w.on_path);
+    if (!w.on_path)
+        return false;
     walk_all(&w, s); /* pass 1: the bound nodes */
     if (bound) {
         /* bound but not on a drawn path (a later body node of a PROTO
@@ -321,6 +336,7 @@ bool frame_collect(const Scene *s, const Bound *bound, Frame *frame)
     w.viewer_known = true;
     walk_all(&w, s); /* pass 2: what is drawn, and lights */
     free(w.stack);
+    free(w.on_path);
     return w.ok;
 }
 

@@ -487,17 +487,34 @@ typedef struct {
     const DrawItem *item;
     GpuMesh *mesh;
     double depth;      /* view-space distance of the bbox centre */
+    size_t order;      /* scene order, the tie-break */
     bool transparent;
 } Draw;
 
+/* Opaque shapes in scene order, then transparent ones farthest first; a
+ * total order, so the result does not depend on qsort's stability. */
 static int back_to_front(const void *a, const void *b)
 {
     const Draw *x = a, *y = b;
     if (x->transparent != y->transparent)
         return x->transparent ? 1 : -1;
-    if (!x->transparent)
-        return 0;
-    return (x->depth < y->depth) - (x->depth > y->depth); /* farther first */
+    if (x->transparent && x->depth != y->depth)
+        return x->depth < y->depth ? 1 : -1;
+    return (x->order > y->order) - (x->order < y->order);
+}
+
+/* Whether a shape blends: a Material transparency, or a texture with
+ * alpha (Tables 2-5 and 2-6). */
+static bool blends(const DrawItem *d)
+{
+    if (!d->appearance)
+        return false;
+    const Node *mat = typed_node(d->appearance, "material", "Material");
+    if (mat && node_field(mat, "transparency")->u.f > 0.0f)
+        return true;
+    const Node *tex = typed_node(d->appearance, "texture", "PixelTexture");
+    int c = tex ? node_field(tex, "image")->u.img.components : 0;
+    return c == 2 || c == 4;
 }
 
 /* Material, Color and texture uniforms (Tables 2-5, 2-6). */
@@ -622,7 +639,7 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
         GpuMesh *m = mesh_for(r, f->items[k].geometry);
         if (m && m->index_count > 0) {
             slots[n] = (size_t)(m - r->meshes);
-            draws[n++] = (Draw){ &f->items[k], NULL, 0.0, false };
+            draws[n++] = (Draw){ &f->items[k], NULL, 0.0, 0, false };
         }
     }
     for (size_t k = 0; k < n; k++)
@@ -650,8 +667,8 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
     set_vec3(p, "u_eye", eye);
     set_fog(p, f);
     for (size_t k = 0; k < n; k++) {
-        const Node *mat = draws[k].item->appearance ? typed_node(draws[k].item->appearance, "material", "Material") : NULL;
-        draws[k].transparent = mat && node_field(mat, "transparency")->u.f > 0.0f;
+        draws[k].transparent = blends(draws[k].item);
+        draws[k].order = k;
         const GpuMesh *m = draws[k].mesh;
         double c[3] = { (m->bbox_min[0] + m->bbox_max[0]) / 2, (m->bbox_min[1] + m->bbox_max[1]) / 2,
                         (m->bbox_min[2] + m->bbox_max[2]) / 2 }, w[3], e[3];
@@ -659,11 +676,6 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
         mat4_point(&f->view, w, e);
         draws[k].depth = -e[2];
     }
-    /* opaque shapes in scene order, then transparent ones back to front;
-     * qsort is not stable, so opaque order is kept by the index below */
-    for (size_t k = 0; k < n; k++)
-        if (!draws[k].transparent)
-            draws[k].depth = (double)k;
     qsort(draws, n, sizeof *draws, back_to_front);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);

@@ -26,6 +26,8 @@ check '0 set Lamp.on 1\n' 1 "expected SFBool value"
 check '1 set Lamp.intensity 1\n0.5 set Lamp.intensity 0\n' 2 "goes backwards"
 check '1 set Clock.isActive TRUE\n' 1 "has no eventIn 'isActive'"
 check 'soon set Lamp.intensity 1\n' 1 "expected a time"
+check 'nan set Lamp.intensity 1\n' 1 "expected a time"
+check 'inf set Lamp.intensity 1\n' 1 "expected a time"
 check '1 jump Lamp.intensity 1\n' 1 "expected 'set' or 'snap'"
 echo "timeline errors: $pass passed, $fail failed"
 (( fail == 0 ))
