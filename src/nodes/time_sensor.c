@@ -27,6 +27,8 @@ typedef struct {
     bool due;           /* startTime reached, not finished (see above) */
     bool ticked;        /* a tick has happened: last_tick is set */
     double last_tick;
+    bool stopped;       /* it stopped at stopped_at (isActive FALSE sent) */
+    double stopped_at;
     double cycle_start; /* the beginning of the current cycle */
 } TimeSensorState;
 
@@ -109,6 +111,8 @@ static void finish(World *w, Node *n, TimeSensorState *s, double end)
     emit_time(w, n, s->time, end);
     s->active = false;
     s->due = false;
+    s->stopped = true;
+    s->stopped_at = world_now(w);
     emit_bool(w, n, s->is_active, false);
 }
 
@@ -144,6 +148,11 @@ static void ts_tick(World *w, Node *n, double now)
             s->due = false; /* it ended while disabled */
             return;
         }
+        /* 4.6.9's restart (set_stopTime now, then set_startTime now): it
+         * sent isActive FALSE at this timestamp, and 4.10.4 would drop a
+         * TRUE now, so it starts again at the next tick */
+        if (s->stopped && s->stopped_at == now)
+            return;
         s->active = true;
         s->cycle_start = cycle_begin(n, s, now);
         emit_bool(w, n, s->is_active, true);
