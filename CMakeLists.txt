@@ -103,6 +103,7 @@ set_target_properties(vrml_image PROPERTIES
 target_link_libraries(vrml_image PRIVATE PkgConfig::OIIO)
 
 add_library(vrml_render STATIC
+  src/render/batch.c
   src/render/collect.c
   src/render/context_osmesa.c
   src/render/light_params.c

@@ -72,6 +72,9 @@ static char *world_text(const char *material, const char *extra)
     return buf;
 }
 
+/* Scenes of several quads pick the surface by the point's quadrant. */
+static const Surface *quadrant_surfaces;
+
 static void reference_at(const Surface *s, const Light *lights, int n, const Fog *fog,
                          double px, double py, double rgba[4])
 {
@@ -80,6 +83,8 @@ static void reference_at(const Surface *s, const Light *lights, int n, const Fog
     double dir[3] = { nx * tw, ny * th, -1.0 };
     double eye[3] = { 0, 0, 5 }, p[3] = { eye[0] + 5 * dir[0], eye[1] + 5 * dir[1], 0 };
     double normal[3] = { 0, 0, 1 };
+    if (quadrant_surfaces)
+        s = &quadrant_surfaces[(p[0] >= 0 ? 1 : 0) + (p[1] >= 0 ? 2 : 0)];
     lighting_evaluate(s, lights, n, fog, p, normal, eye, rgba);
 }
 
@@ -341,6 +346,37 @@ static void test_bound_viewpoint(void **state)
     parsed_free(&p);
 }
 
+/* Four quads with four Materials, one per quadrant: the renderer draws
+ * them as one batch (world-space vertices carrying their Material); the
+ * pixels must still match the reference. */
+static void test_batched_shapes(void **state)
+{
+    static Surface q[4];
+    const double colours[4][3] = { { 0.9, 0.2, 0.2 }, { 0.2, 0.9, 0.2 }, { 0.2, 0.2, 0.9 }, { 0.8, 0.8, 0.2 } };
+    char text[4096] = "#VRML V2.0 utf8\nViewpoint { position 0 0 5 }\nNavigationInfo { headlight FALSE }\n"
+                      "PointLight { location 0.5 -0.5 1.5 ambientIntensity 0.2 }\n";
+    for (int k = 0; k < 4; k++) {
+        q[k] = surface(colours[k][0], colours[k][1], colours[k][2]);
+        q[k].specular[0] = q[k].specular[1] = q[k].specular[2] = k * 0.25;
+        q[k].shininess = 0.1 + 0.2 * k;
+        double x0 = (k & 1) ? 0 : -40, y0 = (k & 2) ? 0 : -40;
+        char shape[600];
+        snprintf(shape, sizeof shape,
+                 "Transform { translation %g %g 0 children Shape { appearance Appearance { material Material {"
+                 " diffuseColor %g %g %g specularColor %g %g %g shininess %g } } geometry IndexedFaceSet {"
+                 " coord Coordinate { point [ 0 0 0, 40 0 0, 40 40 0, 0 40 0 ] } coordIndex [ 0 1 2 3 ] } } }\n",
+                 x0, y0, colours[k][0], colours[k][1], colours[k][2], k * 0.25, k * 0.25, k * 0.25, 0.1 + 0.2 * k);
+        strcat(text, shape);
+    }
+    Light l = light(LIGHT_POINT, 1.0, 0.2);
+    l.location[0] = l.local_location[0] = 0.5;
+    l.location[1] = l.local_location[1] = -0.5;
+    l.location[2] = l.local_location[2] = 1.5;
+    quadrant_surfaces = q;
+    compare(*state, text, &q[0], &l, 1, NULL);
+    quadrant_surfaces = NULL;
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -353,6 +389,7 @@ int main(void)
         cmocka_unit_test(test_eight_lights),
         cmocka_unit_test(test_unlit),
         cmocka_unit_test(test_bound_viewpoint),
+        cmocka_unit_test(test_batched_shapes),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -2,6 +2,7 @@
 #include "renderer.h"
 
 #include "../nodes/mesh.h"
+#include "batch.h"
 #include "../core/name_map.h"
 #include "gl.h"
 #include "light_params.h"
@@ -22,7 +23,17 @@ typedef struct {
     MeshPrimitive primitive;
     bool solid, has_colors, has_normals;
     float bbox_min[3], bbox_max[3];
+    float *cpu_positions, *cpu_normals; /* small meshes keep a CPU copy */
+    uint32_t *cpu_indices;              /* for batching (batch.h) */
+    uint32_t cpu_vertices;
 } GpuMesh;
+
+typedef struct {
+    uint64_t signature;
+    bool used;
+    GLuint vao, buffers[2];
+    GLsizei index_count;
+} GpuBatch;
 
 typedef struct {
     const Node *texture;
@@ -42,6 +53,8 @@ typedef struct {
 struct Renderer {
     Program shape, background;
     GLuint empty_vao;
+    GpuBatch *batches;
+    size_t nbatches, batches_cap;
     const Node **index_keys; /* geometry node -> its slot in meshes, open */
     size_t *index_slots;     /* addressing; rebuilt when slots move */
     size_t index_cap;
@@ -118,6 +131,15 @@ static void drop_mesh(GpuMesh *m)
 {
     glDeleteVertexArrays(1, &m->vao);
     glDeleteBuffers(5, m->buffers);
+    free(m->cpu_positions);
+    free(m->cpu_normals);
+    free(m->cpu_indices);
+}
+
+static void drop_batch(GpuBatch *b)
+{
+    glDeleteVertexArrays(1, &b->vao);
+    glDeleteBuffers(2, b->buffers);
 }
 
 void renderer_free(Renderer *r)
@@ -128,6 +150,9 @@ void renderer_free(Renderer *r)
         drop_mesh(&r->meshes[k]);
     for (size_t k = 0; k < r->ntextures; k++)
         glDeleteTextures(1, &r->textures[k].id);
+    for (size_t k = 0; k < r->nbatches; k++)
+        drop_batch(&r->batches[k]);
+    free(r->batches);
     free(r->meshes);
     free(r->textures);
     free(r->index_keys);
@@ -282,6 +307,25 @@ static GpuMesh *mesh_for(Renderer *r, const Node *g)
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(m.index_count * sizeof(uint32_t)), m.indices,
                  GL_STATIC_DRAW);
     glBindVertexArray(0);
+    if (m.primitive == MESH_TRIANGLES && !m.colors && m.vertex_count <= BATCH_MAX_MESH_VERTICES) {
+        size_t pv = (size_t)m.vertex_count * 3 * sizeof(float);
+        slot->cpu_positions = malloc(pv ? pv : 1);
+        slot->cpu_normals = m.normals ? malloc(pv ? pv : 1) : NULL;
+        slot->cpu_indices = malloc(m.index_count ? m.index_count * sizeof(uint32_t) : 1);
+        if (slot->cpu_positions && slot->cpu_indices && (!m.normals || slot->cpu_normals)) {
+            memcpy(slot->cpu_positions, m.positions, pv);
+            if (m.normals)
+                memcpy(slot->cpu_normals, m.normals, pv);
+            memcpy(slot->cpu_indices, m.indices, m.index_count * sizeof(uint32_t));
+            slot->cpu_vertices = m.vertex_count;
+        } else {
+            free(slot->cpu_positions);
+            free(slot->cpu_normals);
+            free(slot->cpu_indices);
+            slot->cpu_positions = slot->cpu_normals = NULL;
+            slot->cpu_indices = NULL;
+        }
+    }
     mesh_free(&m);
     return slot;
 }
@@ -613,6 +657,108 @@ static double far_plane(const Frame *f, const Draw *draws, size_t n, double near
     return far;
 }
 
+/* A draw that may join a batch: opaque triangles without texture or
+ * per-vertex colours, small enough to keep a CPU copy. */
+static bool batchable(const Draw *d)
+{
+    const GpuMesh *m = d->mesh;
+    if (d->transparent || !m->cpu_positions || m->has_colors || m->primitive != MESH_TRIANGLES)
+        return false;
+    const Value *tex = d->item->appearance ? node_field(d->item->appearance, "texture") : NULL;
+    return !tex || !tex->u.node;
+}
+
+/* Draws that can share one batch: the same culling, winding and lights. */
+static bool same_batch(const Frame *f, const Draw *a, const Draw *b)
+{
+    if (a->mesh->solid != b->mesh->solid ||
+        (mat4_det3(&a->item->model) < 0.0) != (mat4_det3(&b->item->model) < 0.0) ||
+        a->item->scope_count != b->item->scope_count)
+        return false;
+    return a->item->scope_count == 0 ||
+           memcmp(f->scope_ids + a->item->scope_first, f->scope_ids + b->item->scope_first,
+                  a->item->scope_count * sizeof *f->scope_ids) == 0;
+}
+
+static void batch_part(const Draw *d, BatchPart *b)
+{
+    const GpuMesh *m = d->mesh;
+    memset(b, 0, sizeof *b);
+    b->positions = m->cpu_positions;
+    b->normals = m->cpu_normals;
+    b->indices = m->cpu_indices;
+    b->vertex_count = m->cpu_vertices;
+    b->index_count = (uint32_t)m->index_count;
+    b->mesh_signature = m->signature;
+    b->model = d->item->model;
+    const Node *mat = d->item->appearance ? typed_node(d->item->appearance, "material", "Material") : NULL;
+    b->lit = mat != NULL;
+    if (mat) {
+        memcpy(b->diffuse, node_field(mat, "diffuseColor")->u.v, sizeof b->diffuse);
+        memcpy(b->specular, node_field(mat, "specularColor")->u.v, sizeof b->specular);
+        memcpy(b->emissive, node_field(mat, "emissiveColor")->u.v, sizeof b->emissive);
+        b->ambient_intensity = node_field(mat, "ambientIntensity")->u.f;
+        b->shininess = node_field(mat, "shininess")->u.f;
+    }
+}
+
+/* The GPU buffers of a batch, made again only when a part changed. */
+static GpuBatch *batch_for(Renderer *r, const Draw *draws, size_t n)
+{
+    BatchPart *parts = malloc(n * sizeof *parts);
+    if (!parts)
+        return NULL;
+    for (size_t k = 0; k < n; k++)
+        batch_part(&draws[k], &parts[k]);
+    uint64_t sig = batch_signature(parts, n);
+    for (size_t k = 0; k < r->nbatches; k++)
+        if (r->batches[k].signature == sig && !r->batches[k].used) {
+            free(parts);
+            r->batches[k].used = true;
+            return &r->batches[k];
+        }
+    BatchData data;
+    bool ok = batch_merge(parts, n, &data);
+    free(parts);
+    if (!ok)
+        return NULL;
+    if (r->nbatches == r->batches_cap) {
+        size_t cap = r->batches_cap ? r->batches_cap * 2 : 8;
+        GpuBatch *a = realloc(r->batches, cap * sizeof *a);
+        if (!a) {
+            batch_data_free(&data);
+            return NULL;
+        }
+        r->batches = a;
+        r->batches_cap = cap;
+    }
+    GpuBatch *b = &r->batches[r->nbatches++];
+    memset(b, 0, sizeof *b);
+    b->signature = sig;
+    b->used = true;
+    b->index_count = (GLsizei)data.index_count;
+    glGenVertexArrays(1, &b->vao);
+    glBindVertexArray(b->vao);
+    glGenBuffers(2, b->buffers);
+    glBindBuffer(GL_ARRAY_BUFFER, b->buffers[0]);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)((size_t)data.vertex_count * BATCH_FLOATS * sizeof(float)),
+                 data.vertices, GL_STATIC_DRAW);
+    static const struct { GLuint attr; int width, offset; } layout[] = {
+        { 0, 3, 0 }, { 1, 3, 3 }, { 4, 3, 6 }, { 5, 3, 9 }, { 6, 3, 12 }, { 7, 4, 15 },
+    };
+    for (size_t k = 0; k < sizeof layout / sizeof layout[0]; k++) {
+        glVertexAttribPointer(layout[k].attr, layout[k].width, GL_FLOAT, GL_FALSE, BATCH_FLOATS * sizeof(float),
+                              (const void *)(uintptr_t)(layout[k].offset * sizeof(float)));
+        glEnableVertexAttribArray(layout[k].attr);
+    }
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b->buffers[1]);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(data.index_count * sizeof(uint32_t)), data.indices,
+                 GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    batch_data_free(&data);
+    return b;
+}
+
 bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err, size_t errn)
 {
     glViewport(0, 0, width, height);
@@ -682,9 +828,45 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
     bool lights_set = false;
     const size_t *last_scope = NULL;
     size_t last_count = 0;
+    for (size_t k = 0; k < r->nbatches; k++)
+        r->batches[k].used = false;
     for (size_t k = 0; k < n; k++) {
         const DrawItem *d = draws[k].item;
         GpuMesh *m = draws[k].mesh;
+        /* a run of at least two batchable draws becomes one draw */
+        size_t run = 1;
+        if (batchable(&draws[k]))
+            while (k + run < n && batchable(&draws[k + run]) && same_batch(f, &draws[k], &draws[k + run]))
+                run++;
+        GpuBatch *batch = run >= 2 ? batch_for(r, draws + k, run) : NULL;
+        glUniform1i(loc(p, "u_batched"), batch != NULL);
+        if (batch) {
+            glDisable(GL_BLEND);
+            glDepthMask(GL_TRUE);
+            glUniform1i(loc(p, "u_has_color"), 0);
+            glUniform1i(loc(p, "u_lines"), 0);
+            glUniform1i(loc(p, "u_tex_components"), 0);
+            const size_t *scope = f->scope_ids + d->scope_first;
+            if (!lights_set || d->scope_count != last_count ||
+                (d->scope_count && memcmp(scope, last_scope, d->scope_count * sizeof *scope) != 0)) {
+                set_lights(p, f, d);
+                lights_set = true;
+                last_scope = scope;
+                last_count = d->scope_count;
+            }
+            glFrontFace(mat4_det3(&d->model) < 0.0 ? GL_CW : GL_CCW);
+            if (m->solid) {
+                glEnable(GL_CULL_FACE);
+                glCullFace(GL_BACK);
+            } else {
+                glDisable(GL_CULL_FACE);
+            }
+            glUniform1i(loc(p, "u_two_sided"), !m->solid);
+            glBindVertexArray(batch->vao);
+            glDrawElements(GL_TRIANGLES, batch->index_count, GL_UNSIGNED_INT, NULL);
+            k += run - 1;
+            continue;
+        }
         bool transparent = set_appearance(r, p, d, m);
         if (transparent) {
             glEnable(GL_BLEND);
@@ -732,6 +914,14 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
     glBindVertexArray(0);
     glDepthMask(GL_TRUE);
     free(draws);
+    for (size_t k = 0; k < r->nbatches;) {
+        if (!r->batches[k].used) {
+            drop_batch(&r->batches[k]);
+            r->batches[k] = r->batches[--r->nbatches];
+        } else {
+            k++;
+        }
+    }
     /* meshes of geometry no longer drawn are dropped */
     bool moved = false;
     for (size_t k = 0; k < r->nmeshes;) {

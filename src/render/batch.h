@@ -1,0 +1,41 @@
+/* Batching: many small opaque shapes that share their lights and culling
+ * become one draw. Their vertices are moved to world space on the CPU and
+ * carry their Material, so one draw call serves thousands of Shapes (in
+ * llvmpipe a draw call costs about 10 us, more than a small mesh). */
+#ifndef VRML_BATCH_H
+#define VRML_BATCH_H
+
+#include "matrix.h"
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#define BATCH_FLOATS 19 /* position 3, normal 3, diffuse 3, specular 3,
+                           emissive 3, ambientIntensity, shininess, lit, 0 */
+#define BATCH_MAX_MESH_VERTICES 4096 /* bigger meshes draw on their own */
+
+typedef struct {
+    const float *positions, *normals; /* object space; normals may be NULL */
+    const uint32_t *indices;
+    uint32_t vertex_count, index_count;
+    uint32_t mesh_signature;          /* changes when the mesh does */
+    Mat4 model;
+    float diffuse[3], specular[3], emissive[3];
+    float ambient_intensity, shininess;
+    bool lit;
+} BatchPart;
+
+typedef struct {
+    float *vertices;   /* BATCH_FLOATS a vertex */
+    uint32_t vertex_count;
+    uint32_t *indices;
+    uint32_t index_count;
+} BatchData;
+
+/* A digest of everything the merged buffers depend on. */
+uint64_t batch_signature(const BatchPart *parts, size_t n);
+bool batch_merge(const BatchPart *parts, size_t n, BatchData *out);
+void batch_data_free(BatchData *b);
+
+#endif
