@@ -14,6 +14,7 @@
 #define BATCH_FLOATS 19 /* position 3, normal 3, diffuse 3, specular 3,
                            emissive 3, ambientIntensity, shininess, lit, 0 */
 #define BATCH_MAX_MESH_VERTICES 4096 /* bigger meshes draw on their own */
+#define BATCH_MAX_VERTICES (1u << 20)  /* one batch's buffer: 76 MiB at most */
 
 typedef struct {
     const float *positions, *normals; /* object space; normals may be NULL */

@@ -834,10 +834,11 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
         const DrawItem *d = draws[k].item;
         GpuMesh *m = draws[k].mesh;
         /* a run of at least two batchable draws becomes one draw */
-        size_t run = 1;
+        size_t run = 1, vertices = m->cpu_vertices;
         if (batchable(&draws[k]))
-            while (k + run < n && batchable(&draws[k + run]) && same_batch(f, &draws[k], &draws[k + run]))
-                run++;
+            while (k + run < n && batchable(&draws[k + run]) && same_batch(f, &draws[k], &draws[k + run]) &&
+                   vertices + draws[k + run].mesh->cpu_vertices <= BATCH_MAX_VERTICES)
+                vertices += draws[k + run++].mesh->cpu_vertices;
         GpuBatch *batch = run >= 2 ? batch_for(r, draws + k, run) : NULL;
         glUniform1i(loc(p, "u_batched"), batch != NULL);
         if (batch) {
