@@ -163,47 +163,66 @@ static int parse_declaration(Parser *P, NodeType *t, Access acc, bool with_value
 
 static bool parse_statements(Parser *P, StatementList *out, bool in_body, const char *what);
 
+/* "PROTO Name [ interface ]" or "EXTERNPROTO Name [ interface ]", up to
+ * and with the ']': the declaration's type and ProtoDef. Declarations of
+ * a PROTO have values (4.8.1), of an EXTERNPROTO not (4.9.1). */
+static ProtoDef *parse_proto_head(Parser *P, const Token *kw, bool external)
+{
+    const char *what = external ? "EXTERNPROTO" : "PROTO";
+    char expected[64];
+    Token nt;
+    snprintf(expected, sizeof expected, "a%s %s name", external ? "n" : "", what);
+    if (!expect_id(P, &nt, expected))
+        return NULL;
+    NodeType *t = node_type_new(nt.text, NK_ANY);
+    if (!t || !scene_adopt_type(P->scene, t)) {
+        node_type_free(t);
+        oom_at(P, nt.line, nt.col);
+        return NULL;
+    }
+    ProtoDef *p = scene_new_proto(P->scene, t, external);
+    if (!p) {
+        oom_at(P, nt.line, nt.col);
+        return NULL;
+    }
+    p->line = kw->line;
+    p->col = kw->col;
+    snprintf(expected, sizeof expected, "'[' to start the %s interface", what);
+    if (!expect(P, TK_LBRACKET, expected))
+        return NULL;
+    for (;;) {
+        Token w;
+        if (!lex_next(&P->lx, &w))
+            return NULL;
+        if (w.kind == TK_RBRACKET)
+            return p;
+        Access acc;
+        if (w.kind != TK_ID || !parse_access(w.text, &acc)) {
+            char found[128];
+            describe(&w, found, sizeof found);
+            parse_error(P, w.line, w.col, "expected eventIn, eventOut, field, exposedField or ']' in %s %s, found %s",
+                        what, t->name, found);
+            return NULL;
+        }
+        if (parse_declaration(P, t, acc, !external, t->name) < 0)
+            return NULL;
+    }
+}
+
 static bool parse_proto(Parser *P, StatementList *out, const Token *kw)
 {
     if (P->nesting >= PARSE_MAX_NESTING) {
         parse_error(P, kw->line, kw->col, "nesting deeper than %d levels", PARSE_MAX_NESTING);
         return false;
     }
-    Token nt;
-    if (!expect_id(P, &nt, "a PROTO name"))
-        return false;
-    NodeType *t = node_type_new(nt.text, NK_ANY);
-    if (!t || !scene_adopt_type(P->scene, t)) {
-        node_type_free(t);
-        return oom_at(P, nt.line, nt.col);
-    }
-    ProtoDef *p = scene_new_proto(P->scene, t, false);
+    ProtoDef *p = parse_proto_head(P, kw, false);
     if (!p)
-        return oom_at(P, nt.line, nt.col);
-    p->line = kw->line;
-    p->col = kw->col;
-    if (!expect(P, TK_LBRACKET, "'[' to start the PROTO interface"))
         return false;
-    for (;;) {
-        Token w;
-        if (!lex_next(&P->lx, &w))
-            return false;
-        if (w.kind == TK_RBRACKET)
-            break;
-        Access acc;
-        if (w.kind != TK_ID || !parse_access(w.text, &acc)) {
-            char found[128];
-            describe(&w, found, sizeof found);
-            parse_error(P, w.line, w.col, "expected eventIn, eventOut, field, exposedField or ']' in PROTO %s, found %s", t->name, found);
-            return false;
-        }
-        if (parse_declaration(P, t, acc, true, t->name) < 0)
-            return false;
-    }
+    NodeType *t = p->type;
     /* the name is visible in its own body, so a PROTO that instantiates
      * itself is caught by the expansion bound, with a diagnostic */
     if (!name_map_put(&P->protos->names, t->name, p))
-        return oom_at(P, nt.line, nt.col);
+        return oom_at(P, kw->line, kw->col);
     if (!expect(P, TK_LBRACE, "'{' to start the PROTO body"))
         return false;
     NameMap defs, *saved_defs = P->defs;
@@ -235,42 +254,15 @@ static bool parse_proto(Parser *P, StatementList *out, const Token *kw)
         return false;
     }
     t->kinds = node_kinds(first);
-    return statements_append(out, ST_PROTO, p) || oom_at(P, nt.line, nt.col);
+    return statements_append(out, ST_PROTO, p) || oom_at(P, kw->line, kw->col);
 }
 
 static bool parse_externproto(Parser *P, StatementList *out, const Token *kw)
 {
-    Token nt;
-    if (!expect_id(P, &nt, "an EXTERNPROTO name"))
-        return false;
-    NodeType *t = node_type_new(nt.text, NK_ANY);
-    if (!t || !scene_adopt_type(P->scene, t)) {
-        node_type_free(t);
-        return oom_at(P, nt.line, nt.col);
-    }
-    ProtoDef *p = scene_new_proto(P->scene, t, true);
+    ProtoDef *p = parse_proto_head(P, kw, true);
     if (!p)
-        return oom_at(P, nt.line, nt.col);
-    p->line = kw->line;
-    p->col = kw->col;
-    if (!expect(P, TK_LBRACKET, "'[' to start the EXTERNPROTO interface"))
         return false;
-    for (;;) {
-        Token w;
-        if (!lex_next(&P->lx, &w))
-            return false;
-        if (w.kind == TK_RBRACKET)
-            break;
-        Access acc;
-        if (w.kind != TK_ID || !parse_access(w.text, &acc)) {
-            char found[128];
-            describe(&w, found, sizeof found);
-            parse_error(P, w.line, w.col, "expected eventIn, eventOut, field, exposedField or ']' in EXTERNPROTO %s, found %s", t->name, found);
-            return false;
-        }
-        if (parse_declaration(P, t, acc, false, t->name) < 0)
-            return false;
-    }
+    NodeType *t = p->type;
     char where[256];
     snprintf(where, sizeof where, "the URL list of EXTERNPROTO %s", t->name);
     if (!parse_field_value(P, VT_MFString, &p->urls, 0, where))
@@ -278,8 +270,8 @@ static bool parse_externproto(Parser *P, StatementList *out, const Token *kw)
     if (!externproto_resolve(P, p, kw->line, kw->col))
         return false;
     if (!name_map_put(&P->protos->names, t->name, p))
-        return oom_at(P, nt.line, nt.col);
-    return statements_append(out, ST_PROTO, p) || oom_at(P, nt.line, nt.col);
+        return oom_at(P, kw->line, kw->col);
+    return statements_append(out, ST_PROTO, p) || oom_at(P, kw->line, kw->col);
 }
 
 /* ROUTE a.eventOut TO b.eventIn (4.10.2): both ends exist, an eventOut or
