@@ -2,16 +2,19 @@
  * 4), checked at pixels whose colour follows from the spec by hand:
  * unlit shapes are white or their Color (Table 2-5), so a pixel tells
  * which shape is there. */
+#define _POSIX_C_SOURCE 200809L /* mkdtemp */
 #include "test_util.h"
 
 #include "../src/events/bindable.h"
 #include "../src/render/collect.h"
 #include "../src/render/context.h"
 #include "../src/render/gl.h"
+#include "../src/render/image_io.h"
 #include "../src/render/renderer.h"
 
 #include <math.h>
 #include <stdlib.h>
+#include <unistd.h>
 
 #define W 64
 #define H 48
@@ -253,6 +256,60 @@ static void test_cycle_in_graph(void **state)
     parsed_free(&p);
 }
 
+/* 6.22 ImageTexture from a file beside the world (a relative URL); the
+ * image's top row is the top of the texture (t = 1). Unlit, an RGB
+ * texture gives the pixel colour as is (Table 2-5). The 8x8 image has
+ * four single-coloured quarters, so each quarter's centre is exact even
+ * with filtering. */
+static void test_image_texture(void **state)
+{
+    Gpu *g = *state;
+    char dir[] = "/tmp/vrml-tex-XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    unsigned char img[8 * 8 * 3];
+    static const unsigned char quarter[4][3] = { { 255, 0, 0 }, { 0, 255, 0 }, { 0, 0, 255 }, { 255, 255, 255 } };
+    for (int y = 0; y < 8; y++)
+        for (int x = 0; x < 8; x++)
+            memcpy(img + (y * 8 + x) * 3, quarter[(y >= 4) * 2 + (x >= 4)], 3); /* red top left */
+    char png[300], world[300], err[256];
+    snprintf(png, sizeof png, "%s/quarters.png", dir);
+    snprintf(world, sizeof world, "%s/world.wrl", dir);
+    assert_true(image_write_png_rgb8(png, img, 8, 8, err, sizeof err));
+    FILE *f = fopen(world, "w");
+    assert_non_null(f);
+    fputs("#VRML V2.0 utf8\nViewpoint { position 0 0 2.5 }\n"
+          "Shape { appearance Appearance { texture ImageTexture { url [ \"missing.png\" \"quarters.png\" ] } }"
+          " geometry IndexedFaceSet { coord Coordinate { point [ -1 -1 0, 1 -1 0, 1 1 0, -1 1 0 ] }"
+          " coordIndex [ 0 1 2 3 ] } }\n", f);
+    fclose(f);
+    Parsed p;
+    registry_init(&p.reg);
+    diag_init(&p.diags);
+    assert_true(catalog_register(&p.reg, &p.diags));
+    p.scene = vrml_parse_file(&p.reg, world, &p.diags);
+    assert_non_null(p.scene);
+    Frame fr;
+    assert_true(frame_collect(p.scene, NULL, &fr));
+    assert_true(renderer_draw(g->r, &fr, W, H, err, sizeof err));
+    glFinish();
+    /* the quad spans 2 / (2 * 2.5 tan(fov/2)) of the height: quarter
+     * centres at +-0.5 in x and y */
+    double th = tan(0.785398 / 2), tw = th * W / H;
+    for (int q = 0; q < 4; q++) {
+        double x = (q & 1) ? 0.5 : -0.5, y = (q & 2) ? -0.5 : 0.5;
+        int px = (int)((x / (2.5 * tw) + 1) / 2 * W), py = (int)((1 - y / (2.5 * th)) / 2 * H);
+        const unsigned char *c = offscreen_pixels(g->ctx) + ((size_t)(H - 1 - py) * W + (size_t)px) * 4;
+        if (memcmp(c, quarter[q], 3) != 0)
+            fprintf(stderr, "quarter %d at %d,%d: %u %u %u\n", q, px, py, c[0], c[1], c[2]);
+        assert_memory_equal(c, quarter[q], 3);
+    }
+    frame_free(&fr);
+    parsed_free(&p);
+    unlink(png);
+    unlink(world);
+    rmdir(dir);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -266,6 +323,7 @@ int main(void)
         cmocka_unit_test(test_alpha_texture_sorted),
         cmocka_unit_test(test_lod_in_local_coordinates),
         cmocka_unit_test(test_cycle_in_graph),
+        cmocka_unit_test(test_image_texture),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

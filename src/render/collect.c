@@ -312,6 +312,7 @@ static void walk_all(Walk *w, const Scene *s)
 bool frame_collect(const Scene *s, const Bound *bound, Frame *frame)
 {
     memset(frame, 0, sizeof *frame);
+    frame->base_url = s->url;
     mat4_identity(&frame->viewpoint_model);
     mat4_identity(&frame->background_model);
     mat4_identity(&frame->fog_model);

@@ -37,6 +37,7 @@ typedef struct {
     size_t nscope, scope_cap;
     const Node *viewpoint, *navigation, *background, *fog;
     Mat4 viewpoint_model, background_model, fog_model;
+    const char *base_url; /* the world's file, for relative texture URLs */
     double eye[3];       /* world position of the viewer */
     Mat4 view;           /* world -> eye */
 } Frame;

@@ -2,7 +2,9 @@
 #include "renderer.h"
 
 #include "../nodes/mesh.h"
+#include "../core/resource.h"
 #include "batch.h"
+#include "image_io.h"
 #include "../core/name_map.h"
 #include "gl.h"
 #include "light_params.h"
@@ -313,10 +315,13 @@ static GpuMesh *mesh_for(Renderer *r, const Node *g)
         slot->cpu_normals = m.normals ? malloc(pv ? pv : 1) : NULL;
         slot->cpu_indices = malloc(m.index_count ? m.index_count * sizeof(uint32_t) : 1);
         if (slot->cpu_positions && slot->cpu_indices && (!m.normals || slot->cpu_normals)) {
-            memcpy(slot->cpu_positions, m.positions, pv);
-            if (m.normals)
-                memcpy(slot->cpu_normals, m.normals, pv);
-            memcpy(slot->cpu_indices, m.indices, m.index_count * sizeof(uint32_t));
+            if (pv) {
+                memcpy(slot->cpu_positions, m.positions, pv);
+                if (m.normals)
+                    memcpy(slot->cpu_normals, m.normals, pv);
+            }
+            if (m.index_count)
+                memcpy(slot->cpu_indices, m.indices, m.index_count * sizeof(uint32_t));
             slot->cpu_vertices = m.vertex_count;
         } else {
             free(slot->cpu_positions);
@@ -330,20 +335,102 @@ static GpuMesh *mesh_for(Renderer *r, const Node *g)
     return slot;
 }
 
-/* 6.33 PixelTexture: the SFImage as a texture, rows bottom to top. */
-static GpuTexture *texture_for(Renderer *r, const Node *t)
+/* A texture's pixels as RGBA rows bottom to top (GL's t = 0 first) and
+ * its component count (Table 2-5), or 0 components when it has none. */
+typedef struct {
+    unsigned char *rgba;
+    int width, height, components;
+} TexturePixels;
+
+/* 6.33 PixelTexture: the SFImage, rows already bottom to top, each pixel
+ * an int with the high byte first (5.5). */
+static bool pixel_texture(const Node *t, TexturePixels *out)
 {
-    if (strcmp(t->type->name, "PixelTexture") != 0)
-        return NULL; /* ImageTexture, MovieTexture: the texture issue */
     const Image *img = &node_field(t, "image")->u.img;
     if (img->width <= 0 || img->height <= 0 || img->components < 1)
-        return NULL;
+        return false;
+    size_t n = (size_t)img->width * (size_t)img->height;
+    out->rgba = malloc(n * 4);
+    if (!out->rgba)
+        return false;
+    int c = img->components;
+    for (size_t k = 0; k < n; k++) {
+        uint32_t p = img->pixels[k];
+        unsigned char b[4] = { 0, 0, 0, 0 };
+        for (int j = 0; j < c; j++)
+            b[j] = (unsigned char)(p >> (8 * (c - 1 - j)));
+        unsigned char *o = out->rgba + 4 * k;
+        if (c <= 2) {
+            o[0] = o[1] = o[2] = b[0];
+            o[3] = c == 2 ? b[1] : 255;
+        } else {
+            o[0] = b[0], o[1] = b[1], o[2] = b[2];
+            o[3] = c == 4 ? b[3] : 255;
+        }
+    }
+    out->width = img->width;
+    out->height = img->height;
+    out->components = c;
+    return true;
+}
+
+/* 6.22 ImageTexture: the first of its URLs that reads as an image, local
+ * files relative to the world (fetching URLs is the resource issue's).
+ * Image files list rows top to bottom: they are turned over. */
+static bool image_texture(const Node *t, const char *base, TexturePixels *out)
+{
+    const Value *urls = node_field(t, "url");
+    for (size_t k = 0; k < urls->u.mf.count; k++) {
+        char *fragment = NULL;
+        char *path = resource_resolve_local(base, ((char **)urls->u.mf.data)[k], &fragment);
+        free(fragment);
+        if (!path)
+            continue;
+        unsigned char *px = NULL;
+        int w = 0, h = 0, c = 0;
+        char err[256];
+        bool ok = image_read_u8(path, &px, &w, &h, &c, err, sizeof err);
+        free(path);
+        if (!ok || w <= 0 || h <= 0 || c < 1 || c > 4) {
+            free(px);
+            continue;
+        }
+        out->rgba = malloc((size_t)w * (size_t)h * 4);
+        if (!out->rgba) {
+            free(px);
+            return false;
+        }
+        for (int y = 0; y < h; y++)
+            for (int x = 0; x < w; x++) {
+                const unsigned char *i = px + ((size_t)(h - 1 - y) * (size_t)w + (size_t)x) * (size_t)c;
+                unsigned char *o = out->rgba + ((size_t)y * (size_t)w + (size_t)x) * 4;
+                o[0] = i[0];
+                o[1] = c >= 3 ? i[1] : i[0];
+                o[2] = c >= 3 ? i[2] : i[0];
+                o[3] = c == 2 ? i[1] : c == 4 ? i[3] : 255;
+            }
+        free(px);
+        out->width = w;
+        out->height = h;
+        out->components = c;
+        return true;
+    }
+    return false;
+}
+
+/* The GPU texture of a texture node; one that cannot be had is kept as
+ * "none" (components 0), so it is not read again every frame. */
+static GpuTexture *texture_for(Renderer *r, const Node *t, const char *base)
+{
+    bool pixel = strcmp(t->type->name, "PixelTexture") == 0;
+    if (!pixel && strcmp(t->type->name, "ImageTexture") != 0)
+        return NULL; /* MovieTexture: the texture issue */
     uint32_t sig = t->changes;
     for (size_t k = 0; k < r->ntextures; k++)
         if (r->textures[k].texture == t) {
             if (r->textures[k].signature == sig) {
                 r->textures[k].used = true;
-                return &r->textures[k];
+                return r->textures[k].components ? &r->textures[k] : NULL;
             }
             glDeleteTextures(1, &r->textures[k].id);
             r->textures[k] = r->textures[--r->ntextures];
@@ -357,40 +444,33 @@ static GpuTexture *texture_for(Renderer *r, const Node *t)
         r->textures = a;
         r->textures_cap = cap;
     }
-    size_t n = (size_t)img->width * (size_t)img->height;
-    unsigned char *rgba = malloc(n * 4);
-    if (!rgba)
-        return NULL;
-    int c = img->components;
-    for (size_t k = 0; k < n; k++) {
-        uint32_t p = img->pixels[k];
-        unsigned char b[4] = { 0, 0, 0, 0 };
-        for (int j = 0; j < c; j++)
-            b[j] = (unsigned char)(p >> (8 * (c - 1 - j))); /* 5.5: high byte first */
-        unsigned char *o = rgba + 4 * k;
-        if (c <= 2) {
-            o[0] = o[1] = o[2] = b[0];
-            o[3] = c == 2 ? b[1] : 255;
-        } else {
-            o[0] = b[0], o[1] = b[1], o[2] = b[2];
-            o[3] = c == 4 ? b[3] : 255;
-        }
-    }
+    TexturePixels tp = { NULL, 0, 0, 0 };
+    bool ok = pixel ? pixel_texture(t, &tp) : image_texture(t, base, &tp);
     GpuTexture *g = &r->textures[r->ntextures++];
     g->texture = t;
     g->signature = sig;
     g->used = true;
-    g->components = c;
+    g->components = ok ? tp.components : 0;
+    g->id = 0;
+    if (!ok)
+        return NULL;
     glGenTextures(1, &g->id);
     glBindTexture(GL_TEXTURE_2D, g->id);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, img->width, img->height, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
-    free(rgba);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, tp.width, tp.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, tp.rgba);
+    free(tp.rgba);
     bool rs = node_field(t, "repeatS")->u.b, rt = node_field(t, "repeatT")->u.b;
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, rs ? GL_REPEAT : GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, rt ? GL_REPEAT : GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    /* PixelTextures are small and exact: nearest; images: mipmapped */
+    if (pixel) {
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    } else {
+        glGenerateMipmap(GL_TEXTURE_2D);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    }
     return g;
 }
 
@@ -549,20 +629,20 @@ static int back_to_front(const void *a, const void *b)
 
 /* Whether a shape blends: a Material transparency, or a texture with
  * alpha (Tables 2-5 and 2-6). */
-static bool blends(const DrawItem *d)
+static bool blends(Renderer *r, const DrawItem *d, const char *base)
 {
     if (!d->appearance)
         return false;
     const Node *mat = typed_node(d->appearance, "material", "Material");
     if (mat && node_field(mat, "transparency")->u.f > 0.0f)
         return true;
-    const Node *tex = typed_node(d->appearance, "texture", "PixelTexture");
-    int c = tex ? node_field(tex, "image")->u.img.components : 0;
-    return c == 2 || c == 4;
+    const Node *tex = field_node(d->appearance, "texture");
+    const GpuTexture *gt = tex ? texture_for(r, tex, base) : NULL;
+    return gt && (gt->components == 2 || gt->components == 4);
 }
 
 /* Material, Color and texture uniforms (Tables 2-5, 2-6). */
-static bool set_appearance(Renderer *r, Program *p, const DrawItem *d, const GpuMesh *m)
+static bool set_appearance(Renderer *r, Program *p, const DrawItem *d, const GpuMesh *m, const char *base)
 {
     const Node *material = d->appearance ? typed_node(d->appearance, "material", "Material") : NULL;
     const Node *texture = d->appearance ? field_node(d->appearance, "texture") : NULL;
@@ -585,7 +665,7 @@ static bool set_appearance(Renderer *r, Program *p, const DrawItem *d, const Gpu
         set_vec3(p, "u_diffuse", zero);
         glUniform1f(loc(p, "u_transparency"), 0.0f);
     }
-    GpuTexture *gt = texture && !lines ? texture_for(r, texture) : NULL;
+    GpuTexture *gt = texture && !lines ? texture_for(r, texture, base) : NULL;
     glUniform1i(loc(p, "u_tex_components"), gt ? gt->components : 0);
     float tm[9];
     texture_matrix(tt, tm);
@@ -813,7 +893,7 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
     set_vec3(p, "u_eye", eye);
     set_fog(p, f);
     for (size_t k = 0; k < n; k++) {
-        draws[k].transparent = blends(draws[k].item);
+        draws[k].transparent = blends(r, draws[k].item, f->base_url);
         draws[k].order = k;
         const GpuMesh *m = draws[k].mesh;
         double c[3] = { (m->bbox_min[0] + m->bbox_max[0]) / 2, (m->bbox_min[1] + m->bbox_max[1]) / 2,
@@ -868,7 +948,7 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
             k += run - 1;
             continue;
         }
-        bool transparent = set_appearance(r, p, d, m);
+        bool transparent = set_appearance(r, p, d, m, f->base_url);
         if (transparent) {
             glEnable(GL_BLEND);
             glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
