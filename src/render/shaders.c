@@ -128,9 +128,12 @@ const char shape_fragment_shader[] =
     "    }\n"
     "    colour = m_emissive + sum;\n"
     "  }\n"
-    "  vec3 fp = (u_fog_to_local * vec4(v_world, 1.0)).xyz;\n"
-    "  vec3 fe = (u_fog_to_local * vec4(u_eye, 1.0)).xyz;\n"
-    "  float f0 = fog_interpolant(length(fp - fe));\n"
+    "  float f0 = 1.0;\n"
+    "  if (u_fog_kind != 0) {\n"
+    "    vec3 fp = (u_fog_to_local * vec4(v_world, 1.0)).xyz;\n"
+    "    vec3 fe = (u_fog_to_local * vec4(u_eye, 1.0)).xyz;\n"
+    "    f0 = fog_interpolant(length(fp - fe));\n"
+    "  }\n"
     "  frag = vec4(clamp(u_fog_color * (1.0 - f0) + f0 * colour, 0.0, 1.0), clamp(alpha, 0.0, 1.0));\n"
     "}\n";
 
