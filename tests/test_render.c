@@ -24,36 +24,7 @@
 #define H 120
 #define FOV 0.785398 /* the default fieldOfView: the vertical angle here */
 
-typedef struct {
-    OffscreenContext *ctx;
-    Renderer *r;
-} Gpu;
-
-static int setup(void **state)
-{
-    static Gpu gpu;
-    char err[512];
-    gpu.ctx = offscreen_new(W, H, err, sizeof err);
-    if (!gpu.ctx) {
-        fprintf(stderr, "%s\n", err);
-        return -1;
-    }
-    gpu.r = renderer_new(err, sizeof err);
-    if (!gpu.r) {
-        fprintf(stderr, "%s\n", err);
-        return -1;
-    }
-    *state = &gpu;
-    return 0;
-}
-
-static int teardown(void **state)
-{
-    Gpu *g = *state;
-    renderer_free(g->r);
-    offscreen_free(g->ctx);
-    return 0;
-}
+#include "render_fixture.h"
 
 /* The quad's world, with the material and the lights given as VRML. */
 static char *world_text(const char *material, const char *extra)

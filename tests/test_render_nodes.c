@@ -19,32 +19,7 @@
 #define W 64
 #define H 48
 
-typedef struct {
-    OffscreenContext *ctx;
-    Renderer *r;
-} Gpu;
-
-static int setup(void **state)
-{
-    static Gpu gpu;
-    char err[512];
-    gpu.ctx = offscreen_new(W, H, err, sizeof err);
-    gpu.r = gpu.ctx ? renderer_new(err, sizeof err) : NULL;
-    if (!gpu.r) {
-        fprintf(stderr, "%s\n", err);
-        return -1;
-    }
-    *state = &gpu;
-    return 0;
-}
-
-static int teardown(void **state)
-{
-    Gpu *g = *state;
-    renderer_free(g->r);
-    offscreen_free(g->ctx);
-    return 0;
-}
+#include "render_fixture.h"
 
 /* Renders text; returns the RGB at (x, y), rows from the top. */
 static void pixel(Gpu *g, const char *text, int x, int y, unsigned char rgb[3])
