@@ -2,13 +2,16 @@
 /* bench_snap: frames per second of `vrml snap` rendering at 640x480, and
  * the time of one full snapshot (render + readback + PNG + log line).
  *
- *   bench_snap ANIMATED_WORLD [FRAMES]       (FRAMES defaults to 20)
+ *   bench_snap ANIMATED_WORLD [FRAMES [WORLDS]]   (FRAMES defaults to 20;
+ *                                                 WORLDS "123", all)
  *
  * Worlds: (i) the animated demo given, advancing 0.1 s a frame; (ii) a
  * generated IndexedFaceSet of 1,000,000 triangles lit by 8 PointLights;
  * (iii) 10,000 generated Shapes (boxes on a grid). After one warm-up
  * frame (which builds the meshes) it prints the median time of a frame
- * (frame_collect + draw + glFinish) and of a full snapshot. */
+ * (frame_collect + draw + glFinish) and of a full snapshot, with forward
+ * and with deferred lighting (renderer.h; `snap` picks by triangles a
+ * pixel). */
 #include "../src/core/parser.h"
 #include "../src/events/world.h"
 #include "../src/nodes/catalog.h"
@@ -80,7 +83,7 @@ static char *many_shapes_world(size_t *len)
 }
 
 static void run(const Registry *reg, const char *name, const char *text, size_t len, int frames,
-                OffscreenContext *ctx, const char *dir)
+                OffscreenContext *ctx, const char *dir, RenderLighting how)
 {
     DiagList d;
     diag_init(&d);
@@ -99,6 +102,7 @@ static void run(const Registry *reg, const char *name, const char *text, size_t 
         fprintf(stderr, "%s\n", err);
         exit(1);
     }
+    renderer_set_lighting(r, how);
     double *ft = malloc(sizeof(double) * (size_t)frames), *st = malloc(sizeof(double) * (size_t)frames);
     unsigned char *rgb = malloc(W * H * 3);
     char path[300];
@@ -126,8 +130,9 @@ static void run(const Registry *reg, const char *name, const char *text, size_t 
     fclose(jsonl);
     qsort(ft, (size_t)frames, sizeof *ft, cmp_double);
     qsort(st, (size_t)frames, sizeof *st, cmp_double);
-    printf("%s: median frame %.1f ms (%.1f fps), median full snapshot %.1f ms, of %d frames\n", name,
-           ft[frames / 2] * 1e3, 1.0 / ft[frames / 2], st[frames / 2] * 1e3, frames);
+    static const char *const ways[] = { "auto", "forward", "deferred" };
+    printf("%s, %s lighting: median frame %.1f ms (%.1f fps), median full snapshot %.1f ms, of %d frames\n", name,
+           ways[how], ft[frames / 2] * 1e3, 1.0 / ft[frames / 2], st[frames / 2] * 1e3, frames);
     free(ft);
     free(st);
     free(rgb);
@@ -139,10 +144,11 @@ static void run(const Registry *reg, const char *name, const char *text, size_t 
 int main(int argc, char **argv)
 {
     if (argc < 2) {
-        fprintf(stderr, "usage: bench_snap ANIMATED_WORLD [FRAMES]\n");
+        fprintf(stderr, "usage: bench_snap ANIMATED_WORLD [FRAMES [WORLDS]]\n");
         return 2;
     }
     int frames = argc > 2 ? atoi(argv[2]) : 20;
+    const char *only = argc > 3 ? argv[3] : NULL; /* which worlds: "13" runs (i) and (iii) */
     if (frames < 1)
         frames = 1;
     Registry reg;
@@ -165,14 +171,16 @@ int main(int argc, char **argv)
     static char demo[1 << 20];
     size_t n = fread(demo, 1, sizeof demo, in);
     fclose(in);
-    run(&reg, "(i) animated demo", demo, n, frames, ctx, dir);
-    size_t len;
-    char *text = big_mesh_world(&len);
-    run(&reg, "(ii) 1,000,000 triangles, 8 lights", text, len, frames, ctx, dir);
-    free(text);
-    text = many_shapes_world(&len);
-    run(&reg, "(iii) 10,000 Shapes", text, len, frames, ctx, dir);
-    free(text);
+    size_t lens[3] = { n, 0, 0 };
+    char *texts[3] = { demo, big_mesh_world(&lens[1]), many_shapes_world(&lens[2]) };
+    static const char *const names[3] = { "(i) animated demo", "(ii) 1,000,000 triangles, 8 lights",
+                                          "(iii) 10,000 Shapes" };
+    for (int k = 0; k < 3; k++)
+        if (!only || strchr(only, '1' + k))
+            for (int how = RENDER_LIGHTING_FORWARD; how <= RENDER_LIGHTING_DEFERRED; how++)
+                run(&reg, names[k], texts[k], lens[k], frames, ctx, dir, (RenderLighting)how);
+    free(texts[1]);
+    free(texts[2]);
     char cleanup[400];
     snprintf(cleanup, sizeof cleanup, "%s/0000.png", dir);
     unlink(cleanup);

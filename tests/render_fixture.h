@@ -1,5 +1,7 @@
 /* The cmocka group fixture of the render tests: one OSMesa context of
- * W x H (macros the test defines first) and one renderer for all tests. */
+ * W x H (macros the test defines first) and one renderer for all tests.
+ * run_both_ways runs the group with forward and with deferred lighting
+ * (renderer.h): each test must hold for both. */
 #ifndef VRML_RENDER_FIXTURE_H
 #define VRML_RENDER_FIXTURE_H
 
@@ -11,6 +13,7 @@
 typedef struct {
     OffscreenContext *ctx;
     Renderer *r;
+    RenderLighting lighting; /* the group's */
 } Gpu;
 
 static int setup(void **state)
@@ -34,5 +37,23 @@ static int teardown(void **state)
     offscreen_free(g->ctx);
     return 0;
 }
+
+static int setup_lighting(void **state, RenderLighting how)
+{
+    if (setup(state))
+        return -1;
+    ((Gpu *)*state)->lighting = how;
+    renderer_set_lighting(((Gpu *)*state)->r, how);
+    return 0;
+}
+
+static int setup_forward(void **state) { return setup_lighting(state, RENDER_LIGHTING_FORWARD); }
+static int setup_deferred(void **state) { return setup_lighting(state, RENDER_LIGHTING_DEFERRED); }
+
+#define run_both_ways(tests)                                                                          \
+    (_cmocka_run_group_tests("forward lighting", tests, sizeof(tests) / sizeof((tests)[0]), setup_forward, \
+                             teardown) +                                                              \
+     _cmocka_run_group_tests("deferred lighting", tests, sizeof(tests) / sizeof((tests)[0]), setup_deferred, \
+                             teardown))
 
 #endif

@@ -1,12 +1,15 @@
 #define _POSIX_C_SOURCE 200809L /* mkdtemp */
 /* Snapshots of every corpus world that parses, at t = 0 and t = 1 (issue
- * 4, test e): no crash, both images and both log lines written. It runs
+ * 4, test e): no crash, both images and both log lines written, and
+ * the last frame the same with forward and with deferred lighting. It runs
  * in one process through the code `vrml snap` uses (snapshot_take), so
  * 350 worlds do not pay 350 process starts. */
 #include "test_util.h"
 
+#include "../src/events/bindable.h"
 #include "../src/events/world.h"
 #include "../src/render/context.h"
+#include "../src/render/gl.h"
 #include "../src/render/renderer.h"
 #include "../src/render/snapshot.h"
 
@@ -36,7 +39,7 @@ static void test_every_corpus_world_snaps(void **state)
     assert_non_null(cat);
     assert_non_null(fgets(line, sizeof line, cat));
     unsigned char rgb[W * H * 3];
-    int worlds = 0, failed = 0;
+    int worlds = 0, failed = 0, mismatched = 0;
     while (fgets(line, sizeof line, cat)) {
         char *tab = strchr(line, '\t');
         if (!tab)
@@ -66,6 +69,33 @@ static void test_every_corpus_world_snaps(void **state)
             ok = ok && access(png, R_OK) == 0;
             unlink(png);
         }
+        /* forward and deferred lighting of the last frame: the same
+         * pixels (renderer.h), give or take a rounding */
+        if (ok) {
+            Bound bound = { world_bound(w, BIND_VIEWPOINT), world_bound(w, BIND_NAVIGATION),
+                            world_bound(w, BIND_BACKGROUND), world_bound(w, BIND_FOG) };
+            Frame f;
+            static unsigned char images[2][W * H * 4];
+            for (int k = 0; k < 2 && ok; k++) {
+                ok = frame_collect(s, &bound, &f);
+                renderer_set_lighting(r, k ? RENDER_LIGHTING_DEFERRED : RENDER_LIGHTING_FORWARD);
+                ok = ok && renderer_draw(r, &f, W, H, err, sizeof err);
+                glFinish();
+                memcpy(images[k], offscreen_pixels(ctx), sizeof images[k]);
+                frame_free(&f);
+            }
+            int worst = 0, differ = 0;
+            for (size_t k = 0; k < sizeof images[0]; k++) {
+                int dd = abs(images[0][k] - images[1][k]);
+                worst = dd > worst ? dd : worst;
+                differ += dd > 1;
+            }
+            if (worst > 1) {
+                fprintf(stderr, "%s: deferred lighting differs from forward: worst %d/255, %d channels\n", path,
+                        worst, differ);
+                mismatched++;
+            }
+        }
         if (jsonl)
             fclose(jsonl);
         int lines = 0;
@@ -88,9 +118,11 @@ static void test_every_corpus_world_snaps(void **state)
     diag_free(&d);
     registry_free(&reg);
     offscreen_free(ctx);
-    printf("corpus snap: %d worlds, %d failed\n", worlds, failed);
+    printf("corpus snap: %d worlds, %d failed, %d differ between forward and deferred lighting\n", worlds, failed,
+           mismatched);
     assert_true(worlds > 300);
     assert_int_equal(failed, 0);
+    assert_int_equal(mismatched, 0);
 }
 
 int main(int argc, char **argv)

@@ -348,6 +348,87 @@ static void test_batched_shapes(void **state)
     quadrant_surfaces = NULL;
 }
 
+/* shininess 0: the specular factor is (N.H)^0 = 1 wherever the light
+ * is, even behind the surface (N.H <= 0), as the equation is written;
+ * GLSL's pow(0, 0) is undefined and must not leak out. */
+static void test_shininess_zero(void **state)
+{
+    Surface s = surface(0.5, 0.5, 0.5);
+    s.specular[0] = s.specular[1] = s.specular[2] = 0.4;
+    s.shininess = 0.0;
+    Light l = light(LIGHT_DIRECTIONAL, 0.5, 0.0);
+    l.direction[2] = 1; /* from behind the quad */
+    compare(*state,
+            world_text("diffuseColor 0.5 0.5 0.5 specularColor 0.4 0.4 0.4 shininess 0",
+                       "NavigationInfo { headlight FALSE }\n"
+                       "DirectionalLight { direction 0 0 1 intensity 0.5 }"),
+            &s, &l, 1, NULL);
+}
+
+static void render_into(Gpu *g, const Scene *scene, RenderLighting how, unsigned char *out)
+{
+    Frame f;
+    char err[512];
+    assert_true(frame_collect(scene, NULL, &f));
+    renderer_set_lighting(g->r, how);
+    bool ok = renderer_draw(g->r, &f, W, H, err, sizeof err);
+    if (!ok)
+        fprintf(stderr, "%s\n", err);
+    assert_true(ok);
+    glFinish();
+    memcpy(out, offscreen_pixels(g->ctx), (size_t)W * H * 4);
+    frame_free(&f);
+}
+
+/* Deferred lighting lights the same values as the forward shader: the
+ * same image, on a scene with every input the G-buffer carries (Color
+ * nodes, 1- and 3-component textures, two-sided and mirrored shapes, two
+ * sets of DirectionalLights, point and spot lights, fog), with a
+ * transparent and an unlit shape drawn forward over the deferred ones. */
+static void test_deferred_equals_forward(void **state)
+{
+    Gpu *g = *state;
+    Parsed p;
+    parsed_text(&p, "#VRML V2.0 utf8\nViewpoint { position 0 0 6 }\n"
+                    "Fog { color 0.3 0.3 0.4 visibilityRange 14 }\n"
+                    "PointLight { location 1 1 2 attenuation 0.5 0.3 0 color 1 0.8 0.6 }\n"
+                    "SpotLight { location -1 0 3 direction 0.2 0 -1 beamWidth 0.2 cutOffAngle 0.5 }\n"
+                    "Group { children [ DirectionalLight { direction 1 0 -1 color 0.5 1 0.5 }\n"
+                    "  Transform { translation -1.5 0.8 0 children Shape { appearance Appearance {\n"
+                    "    material Material { diffuseColor 1 1 1 specularColor 0.5 0.5 0.5 shininess 0.2 }\n"
+                    "    texture PixelTexture { image 2 2 3 0xff0000 0x00ff00 0x0000ff 0xffff00 } }\n"
+                    "    geometry Sphere { radius 0.8 } } } ] }\n"
+                    "Transform { translation 1.5 0.8 0 rotation 0 1 0 3.14159 children Shape {\n"
+                    "  appearance Appearance { material Material { emissiveColor 0.1 0 0 ambientIntensity 0.5 } }\n"
+                    "  geometry IndexedFaceSet { solid FALSE coord Coordinate { point [ -1 -1 0, 1 -1 0, 1 1 0, -1 1 0 ] }\n"
+                    "    coordIndex [ 0 1 2 3 ] color Color { color [ 1 0 0, 0 1 0, 0 0 1, 1 1 1 ] } } } }\n"
+                    "Transform { translation -1.5 -1.2 0 scale -1 1 1 rotation 1 1 0 0.5 children Shape {\n"
+                    "  appearance Appearance { material Material { diffuseColor 0.2 0.6 0.9 } } geometry Box { } } }\n"
+                    "Transform { translation 1.5 -1.2 0 children Shape { appearance Appearance {\n"
+                    "  material Material { diffuseColor 0.9 0.7 0.2 }\n"
+                    "  texture PixelTexture { image 2 1 1 0x40 0xff } } geometry Cylinder { } } }\n"
+                    "Transform { translation 0 0 2 children Shape { appearance Appearance {\n"
+                    "  material Material { diffuseColor 0.9 0.9 0.9 transparency 0.5 } } geometry Sphere { radius 0.5 } } }\n"
+                    "Shape { appearance Appearance { material Material { emissiveColor 1 1 0 } }\n"
+                    "  geometry IndexedLineSet { coord Coordinate { point [ -3 0 1, 3 0 1 ] } coordIndex [ 0 1 ] } }\n");
+    assert_non_null(p.scene);
+    static unsigned char forward[W * H * 4], deferred[W * H * 4];
+    render_into(g, p.scene, RENDER_LIGHTING_FORWARD, forward);
+    render_into(g, p.scene, RENDER_LIGHTING_DEFERRED, deferred);
+    renderer_set_lighting(g->r, g->lighting);
+    int worst = 0, differ = 0, lit = 0;
+    for (size_t k = 0; k < (size_t)W * H * 4; k++) {
+        int d = abs(forward[k] - deferred[k]);
+        worst = d > worst ? d : worst;
+        differ += d > 0;
+        lit += k % 4 == 1 && forward[k] > 90; /* more than the fog's 0.3 */
+    }
+    printf("  deferred against forward: worst %d/255, %d channels differ, %d bright pixels\n", worst, differ, lit);
+    parsed_free(&p);
+    assert_true(worst <= 1);
+    assert_true(lit > W * H / 10);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -361,6 +442,8 @@ int main(void)
         cmocka_unit_test(test_unlit),
         cmocka_unit_test(test_bound_viewpoint),
         cmocka_unit_test(test_batched_shapes),
+        cmocka_unit_test(test_shininess_zero),
+        cmocka_unit_test(test_deferred_equals_forward),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    return run_both_ways(tests);
 }

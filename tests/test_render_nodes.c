@@ -300,5 +300,5 @@ int main(void)
         cmocka_unit_test(test_cycle_in_graph),
         cmocka_unit_test(test_image_texture),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    return run_both_ways(tests);
 }

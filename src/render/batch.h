@@ -1,4 +1,4 @@
-/* Batching: many small opaque shapes that share their lights and culling
+/* Batching: many small opaque lit shapes that share their lights and culling
  * become one draw. Their vertices are moved to world space on the CPU and
  * carry their Material, so one draw call serves thousands of Shapes (in
  * llvmpipe a draw call costs about 10 us, more than a small mesh). */
@@ -11,8 +11,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#define BATCH_FLOATS 19 /* position 3, normal 3, diffuse 3, specular 3,
-                           emissive 3, ambientIntensity, shininess, lit, 0 */
+#define BATCH_FLOATS 17 /* position 3, normal 3, diffuse 3, specular 3,
+                           emissive 3, ambientIntensity, shininess */
 #define BATCH_MAX_MESH_VERTICES 4096 /* bigger meshes draw on their own */
 #define BATCH_MAX_VERTICES (1u << 20)  /* one batch's buffer: 76 MiB at most */
 
@@ -24,7 +24,6 @@ typedef struct {
     Mat4 model;
     float diffuse[3], specular[3], emissive[3];
     float ambient_intensity, shininess;
-    bool lit;
 } BatchPart;
 
 typedef struct {

@@ -4,6 +4,7 @@
 #include "../nodes/mesh.h"
 #include "../core/resource.h"
 #include "batch.h"
+#include "framebuffers.h"
 #include "image_io.h"
 #include "../core/name_map.h"
 #include "gl.h"
@@ -50,10 +51,20 @@ typedef struct {
 typedef struct {
     GLuint id;
     NameMap locations; /* name -> location + 2 (0 means not looked up) */
+    unsigned frame;    /* the frame its per-frame uniforms were set for */
+    bool lights_set;   /* and the lights of this scope of DirectionalLights: */
+    const size_t *light_scope;
+    size_t light_scope_count;
 } Program;
 
 struct Renderer {
-    Program shape, background;
+    Program shapes[SHADER_VARIANTS]; /* linked when first needed */
+    Program light_pass[3];           /* deferred, by fog kind */
+    Program background;
+    RenderLighting lighting;
+    Framebuffers framebuffers;
+    unsigned frame;
+    Fog fog;                         /* this frame's */
     GLuint empty_vao;
     GpuBatch *batches;
     size_t nbatches, batches_cap;
@@ -66,10 +77,13 @@ struct Renderer {
     size_t ntextures, textures_cap;
 };
 
-static GLuint compile(GLenum kind, const char *src, char *err, size_t errn)
+/* A shader from its #version line, the variant's #defines, the lighting
+ * functions when it lights, and its body. */
+static GLuint compile(GLenum kind, const char *defines, bool lighting, const char *src, char *err, size_t errn)
 {
     GLuint s = glCreateShader(kind);
-    glShaderSource(s, 1, &src, NULL);
+    const char *parts[4] = { "#version 330 core\n", defines, lighting ? lighting_functions : "", src };
+    glShaderSource(s, 4, parts, NULL);
     glCompileShader(s);
     GLint ok = 0;
     glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
@@ -83,10 +97,11 @@ static GLuint compile(GLenum kind, const char *src, char *err, size_t errn)
     return s;
 }
 
-static GLuint link_program(const char *vs, const char *fs, char *err, size_t errn)
+static GLuint link_program(const char *defines, const char *vs, const char *fs, bool lighting, char *err,
+                           size_t errn)
 {
-    GLuint v = compile(GL_VERTEX_SHADER, vs, err, errn);
-    GLuint f = v ? compile(GL_FRAGMENT_SHADER, fs, err, errn) : 0;
+    GLuint v = compile(GL_VERTEX_SHADER, defines, false, vs, err, errn);
+    GLuint f = v ? compile(GL_FRAGMENT_SHADER, defines, lighting, fs, err, errn) : 0;
     if (!f) {
         glDeleteShader(v);
         return 0;
@@ -116,11 +131,18 @@ Renderer *renderer_new(char *err, size_t errn)
         snprintf(err, errn, "out of memory");
         return NULL;
     }
-    name_map_init(&r->shape.locations);
+    for (unsigned k = 0; k < SHADER_VARIANTS; k++)
+        name_map_init(&r->shapes[k].locations);
+    for (unsigned k = 0; k < 3; k++)
+        name_map_init(&r->light_pass[k].locations);
     name_map_init(&r->background.locations);
-    r->shape.id = link_program(shape_vertex_shader, shape_fragment_shader, err, errn);
-    r->background.id = r->shape.id
-        ? link_program(background_vertex_shader, background_fragment_shader, err, errn) : 0;
+    /* the variant every lit shape without extras uses: a broken GL shows
+     * at once */
+    char defines[256];
+    shader_variant_defines(SHADER_LIT, defines, sizeof defines);
+    r->shapes[SHADER_LIT].id = link_program(defines, shape_vertex_shader, shape_fragment_shader, true, err, errn);
+    r->background.id = r->shapes[SHADER_LIT].id
+        ? link_program("", background_vertex_shader, background_fragment_shader, false, err, errn) : 0;
     if (!r->background.id) {
         renderer_free(r);
         return NULL;
@@ -159,11 +181,19 @@ void renderer_free(Renderer *r)
     free(r->textures);
     free(r->index_keys);
     free(r->index_slots);
-    if (r->shape.id)
-        glDeleteProgram(r->shape.id);
+    for (unsigned k = 0; k < SHADER_VARIANTS; k++) {
+        if (r->shapes[k].id)
+            glDeleteProgram(r->shapes[k].id);
+        name_map_free(&r->shapes[k].locations);
+    }
+    for (unsigned k = 0; k < 3; k++) {
+        if (r->light_pass[k].id)
+            glDeleteProgram(r->light_pass[k].id);
+        name_map_free(&r->light_pass[k].locations);
+    }
+    framebuffers_release(&r->framebuffers);
     if (r->background.id)
         glDeleteProgram(r->background.id);
-    name_map_free(&r->shape.locations);
     name_map_free(&r->background.locations);
     if (r->empty_vao)
         glDeleteVertexArrays(1, &r->empty_vao);
@@ -532,8 +562,6 @@ static void affine_to_float(const Affine *a, float m[16])
 static void upload_light(Program *p, int k, const Light *l)
 {
     char name[64];
-    uniform_array_name(name, sizeof name, "u_light_kind", k);
-    glUniform1i(loc(p, name), (int)l->kind);
     set_array_vec3(p, "u_light_color", k, l->color);
     set_array_float(p, "u_light_intensity", k, l->intensity);
     set_array_float(p, "u_light_ambient", k, l->ambient_intensity);
@@ -553,28 +581,46 @@ static void upload_light(Program *p, int k, const Light *l)
 static bool is_directional(const LightItem *li) { return strcmp(li->node->type->name, "DirectionalLight") == 0; }
 
 /* The lights of one shape: the headlight, the DirectionalLights in its
- * scope, every Point and SpotLight (their radius is tested per pixel). */
+ * scope, every Point and SpotLight (their radius is tested per pixel);
+ * uploaded by kind, in that order within a kind (shaders.c). */
 static void set_lights(Program *p, const Frame *f, const DrawItem *d)
 {
-    int k = 0;
-    Light l;
-    if (renderer_headlight_on(f)) {
-        headlight_params(f, &l);
-        upload_light(p, k++, &l);
+    Light lights[SHADER_MAX_LIGHTS];
+    int n = 0;
+    if (renderer_headlight_on(f))
+        headlight_params(f, &lights[n++]);
+    for (size_t j = 0; j < d->scope_count && n < SHADER_MAX_LIGHTS; j++) {
+        light_params(&f->lights[f->scope_ids[d->scope_first + j]], &lights[n]);
+        n += lights[n].on;
     }
-    for (size_t j = 0; j < d->scope_count && k < SHADER_MAX_LIGHTS; j++) {
-        light_params(&f->lights[f->scope_ids[d->scope_first + j]], &l);
-        if (l.on)
-            upload_light(p, k++, &l);
-    }
-    for (size_t j = 0; j < f->nlights && k < SHADER_MAX_LIGHTS; j++) {
+    for (size_t j = 0; j < f->nlights && n < SHADER_MAX_LIGHTS; j++) {
         if (is_directional(&f->lights[j]))
             continue;
-        light_params(&f->lights[j], &l);
-        if (l.on)
-            upload_light(p, k++, &l);
+        light_params(&f->lights[j], &lights[n]);
+        n += lights[n].on;
     }
-    glUniform1i(loc(p, "u_light_count"), k);
+    int k = 0;
+    static const char *const ends[3] = { "u_directional_end", "u_point_end", "u_light_end" };
+    for (int kind = LIGHT_DIRECTIONAL; kind <= LIGHT_SPOT; kind++) {
+        for (int j = 0; j < n; j++)
+            if (lights[j].kind == (LightKind)kind)
+                upload_light(p, k++, &lights[j]);
+        glUniform1i(loc(p, ends[kind]), k);
+    }
+}
+
+/* Sets the lights when the shape's scope of DirectionalLights differs
+ * from the one the program has. */
+static void lights_for(Program *p, const Frame *f, const DrawItem *d)
+{
+    const size_t *scope = f->scope_ids + d->scope_first;
+    if (p->lights_set && d->scope_count == p->light_scope_count &&
+        (d->scope_count == 0 || memcmp(scope, p->light_scope, d->scope_count * sizeof *scope) == 0))
+        return;
+    set_lights(p, f, d);
+    p->lights_set = true;
+    p->light_scope = scope;
+    p->light_scope_count = d->scope_count;
 }
 
 /* 6.49 TextureTransform: Tc' = -C S R C T Tc, as a 3x3 matrix. */
@@ -595,16 +641,40 @@ static void texture_matrix(const Node *tt, float out[9])
         out[k] = (float)m[k];
 }
 
-static void set_fog(Program *p, const Frame *f)
+static void set_fog(Program *p, const Fog *fog)
 {
-    Fog fog;
-    fog_params(f, &fog);
-    float c[3] = { (float)fog.color[0], (float)fog.color[1], (float)fog.color[2] }, m[16];
+    float c[3] = { (float)fog->color[0], (float)fog->color[1], (float)fog->color[2] }, m[16];
     set_vec3(p, "u_fog_color", c);
-    glUniform1i(loc(p, "u_fog_kind"), (int)fog.kind);
-    glUniform1f(loc(p, "u_fog_range"), (float)fog.visibility_range);
-    affine_to_float(&fog.to_local, m);
+    glUniform1f(loc(p, "u_fog_range"), (float)fog->visibility_range);
+    affine_to_float(&fog->to_local, m);
     glUniformMatrix4fv(loc(p, "u_fog_to_local"), 1, GL_FALSE, m);
+}
+
+/* A program of a shape variant or of the light pass, in use, with this
+ * frame's uniforms set. */
+static Program *use_program(Renderer *r, unsigned key, bool light_pass, const Frame *f, const float vp[16],
+                            char *err, size_t errn)
+{
+    Program *p = light_pass ? &r->light_pass[key >> SHADER_FOG_SHIFT] : &r->shapes[key];
+    if (!p->id) {
+        char defines[256];
+        shader_variant_defines(key, defines, sizeof defines);
+        p->id = light_pass ? link_program(defines, deferred_vertex_shader, deferred_fragment_shader, true, err, errn)
+                           : link_program(defines, shape_vertex_shader, shape_fragment_shader, true, err, errn);
+        if (!p->id)
+            return NULL;
+    }
+    glUseProgram(p->id);
+    if (p->frame != r->frame) {
+        p->frame = r->frame;
+        p->lights_set = false;
+        glUniformMatrix4fv(loc(p, "u_view_projection"), 1, GL_FALSE, vp);
+        float eye[3] = { (float)f->eye[0], (float)f->eye[1], (float)f->eye[2] };
+        set_vec3(p, "u_eye", eye);
+        if (key >> SHADER_FOG_SHIFT)
+            set_fog(p, &r->fog);
+    }
+    return p;
 }
 
 typedef struct {
@@ -641,17 +711,30 @@ static bool blends(Renderer *r, const DrawItem *d, const char *base)
     return gt && (gt->components == 2 || gt->components == 4);
 }
 
-/* Material, Color and texture uniforms (Tables 2-5, 2-6). */
-static bool set_appearance(Renderer *r, Program *p, const DrawItem *d, const GpuMesh *m, const char *base)
+/* The variant a shape is drawn with (shaders.h), and its texture. */
+static unsigned shape_key(Renderer *r, const DrawItem *d, const GpuMesh *m, const char *base, GpuTexture **gt)
 {
+    bool lines = m->primitive != MESH_TRIANGLES;
     const Node *material = d->appearance ? typed_node(d->appearance, "material", "Material") : NULL;
     const Node *texture = d->appearance ? field_node(d->appearance, "texture") : NULL;
+    *gt = texture && !lines ? texture_for(r, texture, base) : NULL;
+    unsigned key = (unsigned)r->fog.kind << SHADER_FOG_SHIFT;
+    if (material && !lines)
+        key |= SHADER_LIT;
+    if (m->has_colors)
+        key |= SHADER_VERTEX_COLOR;
+    if (*gt)
+        key |= SHADER_TEXTURED;
+    return key;
+}
+
+/* Material and texture uniforms (Tables 2-5, 2-6); whether it blends. */
+static bool set_appearance(Program *p, const DrawItem *d, const GpuMesh *m, const GpuTexture *gt)
+{
+    const Node *material = d->appearance ? typed_node(d->appearance, "material", "Material") : NULL;
     const Node *tt = d->appearance ? typed_node(d->appearance, "textureTransform", "TextureTransform") : NULL;
     bool lines = m->primitive != MESH_TRIANGLES;
-    float zero[3] = { 0, 0, 0 };
-    glUniform1i(loc(p, "u_lit"), material != NULL);
-    glUniform1i(loc(p, "u_lines"), lines);
-    glUniform1i(loc(p, "u_has_color"), m->has_colors);
+    static const float white[3] = { 1, 1, 1 };
     if (material) {
         /* 6.24, 6.36: lines and points are unlit; without colours they take
          * the emissiveColor */
@@ -662,17 +745,18 @@ static bool set_appearance(Renderer *r, Program *p, const DrawItem *d, const Gpu
         glUniform1f(loc(p, "u_shininess"), node_field(material, "shininess")->u.f);
         glUniform1f(loc(p, "u_transparency"), node_field(material, "transparency")->u.f);
     } else {
-        set_vec3(p, "u_diffuse", zero);
+        set_vec3(p, "u_diffuse", white); /* Table 2-5: unlit white */
         glUniform1f(loc(p, "u_transparency"), 0.0f);
     }
-    GpuTexture *gt = texture && !lines ? texture_for(r, texture, base) : NULL;
-    glUniform1i(loc(p, "u_tex_components"), gt ? gt->components : 0);
-    float tm[9];
-    texture_matrix(tt, tm);
-    glUniformMatrix3fv(loc(p, "u_texture_matrix3"), 1, GL_FALSE, tm);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, gt ? gt->id : 0);
-    glUniform1i(loc(p, "u_texture"), 0);
+    if (gt) {
+        glUniform1i(loc(p, "u_tex_components"), gt->components);
+        float tm[9];
+        texture_matrix(tt, tm);
+        glUniformMatrix3fv(loc(p, "u_texture_matrix3"), 1, GL_FALSE, tm);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, gt->id);
+        glUniform1i(loc(p, "u_texture"), 0);
+    }
     return (material && node_field(material, "transparency")->u.f > 0.0f) ||
            (gt && (gt->components == 2 || gt->components == 4));
 }
@@ -737,15 +821,16 @@ static double far_plane(const Frame *f, const Draw *draws, size_t n, double near
     return far;
 }
 
-/* A draw that may join a batch: opaque triangles without texture or
+/* A draw that may join a batch: opaque lit triangles without texture or
  * per-vertex colours, small enough to keep a CPU copy. */
 static bool batchable(const Draw *d)
 {
     const GpuMesh *m = d->mesh;
-    if (d->transparent || !m->cpu_positions || m->has_colors || m->primitive != MESH_TRIANGLES)
+    const Node *app = d->item->appearance;
+    if (d->transparent || !m->cpu_positions || m->has_colors || m->primitive != MESH_TRIANGLES || !app ||
+        !typed_node(app, "material", "Material"))
         return false;
-    const Value *tex = d->item->appearance ? node_field(d->item->appearance, "texture") : NULL;
-    return !tex || !tex->u.node;
+    return !node_field(app, "texture")->u.node;
 }
 
 /* Draws that can share one batch: the same culling, winding and lights. */
@@ -771,15 +856,12 @@ static void batch_part(const Draw *d, BatchPart *b)
     b->index_count = (uint32_t)m->index_count;
     b->mesh_signature = m->signature;
     b->model = d->item->model;
-    const Node *mat = d->item->appearance ? typed_node(d->item->appearance, "material", "Material") : NULL;
-    b->lit = mat != NULL;
-    if (mat) {
-        memcpy(b->diffuse, node_field(mat, "diffuseColor")->u.v, sizeof b->diffuse);
-        memcpy(b->specular, node_field(mat, "specularColor")->u.v, sizeof b->specular);
-        memcpy(b->emissive, node_field(mat, "emissiveColor")->u.v, sizeof b->emissive);
-        b->ambient_intensity = node_field(mat, "ambientIntensity")->u.f;
-        b->shininess = node_field(mat, "shininess")->u.f;
-    }
+    const Node *mat = typed_node(d->item->appearance, "material", "Material");
+    memcpy(b->diffuse, node_field(mat, "diffuseColor")->u.v, sizeof b->diffuse);
+    memcpy(b->specular, node_field(mat, "specularColor")->u.v, sizeof b->specular);
+    memcpy(b->emissive, node_field(mat, "emissiveColor")->u.v, sizeof b->emissive);
+    b->ambient_intensity = node_field(mat, "ambientIntensity")->u.f;
+    b->shininess = node_field(mat, "shininess")->u.f;
 }
 
 /* The GPU buffers of a batch, made again only when a part changed. */
@@ -824,7 +906,7 @@ static GpuBatch *batch_for(Renderer *r, const Draw *draws, size_t n)
     glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)((size_t)data.vertex_count * BATCH_FLOATS * sizeof(float)),
                  data.vertices, GL_STATIC_DRAW);
     static const struct { GLuint attr; int width, offset; } layout[] = {
-        { 0, 3, 0 }, { 1, 3, 3 }, { 4, 3, 6 }, { 5, 3, 9 }, { 6, 3, 12 }, { 7, 4, 15 },
+        { 0, 3, 0 }, { 1, 3, 3 }, { 4, 3, 6 }, { 5, 3, 9 }, { 6, 3, 12 }, { 7, 2, 15 },
     };
     for (size_t k = 0; k < sizeof layout / sizeof layout[0]; k++) {
         glVertexAttribPointer(layout[k].attr, layout[k].width, GL_FLOAT, GL_FALSE, BATCH_FLOATS * sizeof(float),
@@ -839,12 +921,142 @@ static GpuBatch *batch_for(Renderer *r, const Draw *draws, size_t n)
     return b;
 }
 
+/* One draw call: a shape, or a batch of draws[first .. first + count). */
+typedef struct {
+    size_t first, count;
+    GpuBatch *batch;
+    GpuTexture *texture;
+    unsigned key;      /* its forward variant (shaders.h) */
+    bool transparent;
+    int light_set;     /* 1 ..: drawn into the G-buffer; 0: forward */
+} Drawable;
+
+/* Gives each opaque lit draw the number of its set of lights (the same
+ * DirectionalLights in scope, 4.6.6): sets[k - 1] is a shape of set k.
+ * Past GBUFFER_MAX_SETS sets, shapes are drawn forward. */
+static int assign_light_sets(const Frame *f, const Draw *draws, Drawable *drs, size_t nd,
+                             const DrawItem *sets[GBUFFER_MAX_SETS])
+{
+    int nsets = 0, last = 0;
+    for (size_t k = 0; k < nd; k++) {
+        Drawable *dr = &drs[k];
+        if (!(dr->key & SHADER_LIT) || dr->transparent)
+            continue;
+        const DrawItem *d = draws[dr->first].item;
+        int set = 0;
+        for (int j = 0; j < nsets && !set; j++) {
+            int c = (last + j) % nsets; /* neighbours mostly share theirs */
+            if (sets[c]->scope_count == d->scope_count &&
+                (d->scope_count == 0 || memcmp(f->scope_ids + sets[c]->scope_first, f->scope_ids + d->scope_first,
+                                               d->scope_count * sizeof *f->scope_ids) == 0))
+                set = c + 1;
+        }
+        if (!set && nsets < GBUFFER_MAX_SETS) {
+            sets[nsets++] = d;
+            set = nsets;
+        }
+        dr->light_set = set;
+        last = set ? set - 1 : last;
+    }
+    return nsets;
+}
+
+/* Draws one Drawable, forward or into the G-buffer. */
+static bool draw_drawable(Renderer *r, const Frame *f, const Draw *draws, const Drawable *dr, const float vp[16],
+                          char *err, size_t errn)
+{
+    const DrawItem *d = draws[dr->first].item;
+    const GpuMesh *m = draws[dr->first].mesh;
+    /* the G-buffer holds colours before fog: the light pass fogs */
+    unsigned key = dr->light_set ? (dr->key & ((1u << SHADER_FOG_SHIFT) - 1)) | SHADER_GBUFFER : dr->key;
+    Program *p = use_program(r, key, false, f, vp, err, errn);
+    if (!p)
+        return false;
+    if (!dr->batch)
+        set_appearance(p, d, m, dr->texture);
+    if (dr->transparent) {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        glDepthMask(GL_FALSE);
+    } else {
+        glDisable(GL_BLEND);
+        glDepthMask(GL_TRUE);
+    }
+    if (!dr->batch) {
+        float m16[16];
+        mat4_to_float(&d->model, m16);
+        glUniformMatrix4fv(loc(p, "u_model"), 1, GL_FALSE, m16);
+        Mat4 nm;
+        mat4_normal_matrix(&d->model, &nm);
+        float n9[9] = { (float)nm.m[0], (float)nm.m[1], (float)nm.m[2], (float)nm.m[4], (float)nm.m[5],
+                        (float)nm.m[6], (float)nm.m[8], (float)nm.m[9], (float)nm.m[10] };
+        glUniformMatrix3fv(loc(p, "u_normal_matrix"), 1, GL_FALSE, n9);
+    }
+    /* the lights change only with the DirectionalLights in scope */
+    if ((key & SHADER_LIT) && !(key & SHADER_GBUFFER))
+        lights_for(p, f, d);
+    /* 4.6.3.4: solid shapes cull back faces; others are lit on both
+     * sides. A mirroring transform turns the winding around. */
+    bool mirrored = mat4_det3(&d->model) < 0.0;
+    glFrontFace(mirrored ? GL_CW : GL_CCW);
+    if (m->solid && m->primitive == MESH_TRIANGLES) {
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+    } else {
+        glDisable(GL_CULL_FACE);
+    }
+    glUniform1i(loc(p, "u_two_sided"), !m->solid);
+    if (dr->batch) {
+        glBindVertexArray(dr->batch->vao);
+        glDrawElements(GL_TRIANGLES, dr->batch->index_count, GL_UNSIGNED_INT, NULL);
+        return true;
+    }
+    glBindVertexArray(m->vao);
+    if (!m->has_normals)
+        glVertexAttrib3f(1, 0, 0, 1);
+    GLenum prim = m->primitive == MESH_TRIANGLES ? GL_TRIANGLES : m->primitive == MESH_LINES ? GL_LINES : GL_POINTS;
+    glDrawElements(prim, m->index_count, GL_UNSIGNED_INT, NULL);
+    return true;
+}
+
+/* The deferred light pass: per set of lights, the pixels of that set
+ * (stencil) lit from the G-buffer, into the colour buffer bound. */
+static bool light_pass(Renderer *r, const Frame *f, const DrawItem *const *sets, int nsets, const float vp[16],
+                       char *err, size_t errn)
+{
+    Program *p = use_program(r, (unsigned)r->fog.kind << SHADER_FOG_SHIFT, true, f, vp, err, errn);
+    if (!p)
+        return false;
+    static const char *const samplers[GBUFFER_TARGETS] = { "u_g_position", "u_g_normal", "u_g_diffuse",
+                                                            "u_g_specular", "u_g_emissive" };
+    for (int k = 0; k < GBUFFER_TARGETS; k++) {
+        glActiveTexture(GL_TEXTURE1 + (GLenum)k);
+        glBindTexture(GL_TEXTURE_2D, r->framebuffers.targets[k]);
+        glUniform1i(loc(p, samplers[k]), 1 + k);
+    }
+    glActiveTexture(GL_TEXTURE0);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glBindVertexArray(r->empty_vao);
+    for (int k = 0; k < nsets; k++) {
+        lights_for(p, f, sets[k]);
+        glStencilFunc(GL_EQUAL, k + 1, 0xFF);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    for (int k = 0; k < GBUFFER_TARGETS; k++) {
+        glActiveTexture(GL_TEXTURE1 + (GLenum)k);
+        glBindTexture(GL_TEXTURE_2D, 0);
+    }
+    glActiveTexture(GL_TEXTURE0);
+    return true;
+}
+
+void renderer_set_lighting(Renderer *r, RenderLighting how) { r->lighting = how; }
+
 bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err, size_t errn)
 {
-    glViewport(0, 0, width, height);
-    glClearColor(0, 0, 0, 1);
-    glClearDepth(1.0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     for (size_t k = 0; k < r->nmeshes; k++)
         r->meshes[k].used = false;
     Draw *draws = calloc(f->count ? f->count : 1, sizeof *draws);
@@ -882,16 +1094,13 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
     double far = limit > near ? limit : far_plane(f, draws, n, near);
     Mat4 projection, vp;
     mat4_perspective(&projection, renderer_vertical_fov(f, width, height), (double)width / height, near, far);
-    draw_background(r, f, &projection);
     mat4_mul(&projection, &f->view, &vp);
-    Program *p = &r->shape;
-    glUseProgram(p->id);
-    float m16[16];
-    mat4_to_float(&vp, m16);
-    glUniformMatrix4fv(loc(p, "u_view_projection"), 1, GL_FALSE, m16);
-    float eye[3] = { (float)f->eye[0], (float)f->eye[1], (float)f->eye[2] };
-    set_vec3(p, "u_eye", eye);
-    set_fog(p, f);
+    float vp16[16];
+    mat4_to_float(&vp, vp16);
+    r->frame++;
+    fog_params(f, &r->fog);
+    if (!(r->fog.visibility_range > 0.0))
+        r->fog.kind = FOG_NONE; /* Table 2-8: no fog */
     for (size_t k = 0; k < n; k++) {
         draws[k].transparent = blends(r, draws[k].item, f->base_url);
         draws[k].order = k;
@@ -903,15 +1112,16 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
         draws[k].depth = -e[2];
     }
     qsort(draws, n, sizeof *draws, back_to_front);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LEQUAL);
-    bool lights_set = false;
-    const size_t *last_scope = NULL;
-    size_t last_count = 0;
     for (size_t k = 0; k < r->nbatches; k++)
         r->batches[k].used = false;
+    Drawable *drs = malloc((n ? n : 1) * sizeof *drs);
+    if (!drs) {
+        free(draws);
+        snprintf(err, errn, "out of memory");
+        return false;
+    }
+    size_t nd = 0, deferrable = 0;
     for (size_t k = 0; k < n; k++) {
-        const DrawItem *d = draws[k].item;
         GpuMesh *m = draws[k].mesh;
         /* a run of at least two batchable draws becomes one draw */
         size_t run = 1, vertices = m->cpu_vertices;
@@ -919,79 +1129,68 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
             while (k + run < n && batchable(&draws[k + run]) && same_batch(f, &draws[k], &draws[k + run]) &&
                    vertices + draws[k + run].mesh->cpu_vertices <= BATCH_MAX_VERTICES)
                 vertices += draws[k + run++].mesh->cpu_vertices;
-        GpuBatch *batch = run >= 2 ? batch_for(r, draws + k, run) : NULL;
-        glUniform1i(loc(p, "u_batched"), batch != NULL);
-        if (batch) {
-            glDisable(GL_BLEND);
-            glDepthMask(GL_TRUE);
-            glUniform1i(loc(p, "u_has_color"), 0);
-            glUniform1i(loc(p, "u_lines"), 0);
-            glUniform1i(loc(p, "u_tex_components"), 0);
-            const size_t *scope = f->scope_ids + d->scope_first;
-            if (!lights_set || d->scope_count != last_count ||
-                (d->scope_count && memcmp(scope, last_scope, d->scope_count * sizeof *scope) != 0)) {
-                set_lights(p, f, d);
-                lights_set = true;
-                last_scope = scope;
-                last_count = d->scope_count;
-            }
-            glFrontFace(mat4_det3(&d->model) < 0.0 ? GL_CW : GL_CCW);
-            if (m->solid) {
-                glEnable(GL_CULL_FACE);
-                glCullFace(GL_BACK);
-            } else {
-                glDisable(GL_CULL_FACE);
-            }
-            glUniform1i(loc(p, "u_two_sided"), !m->solid);
-            glBindVertexArray(batch->vao);
-            glDrawElements(GL_TRIANGLES, batch->index_count, GL_UNSIGNED_INT, NULL);
-            k += run - 1;
-            continue;
-        }
-        bool transparent = set_appearance(r, p, d, m, f->base_url);
-        if (transparent) {
-            glEnable(GL_BLEND);
-            glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-            glDepthMask(GL_FALSE);
-        } else {
-            glDisable(GL_BLEND);
-            glDepthMask(GL_TRUE);
-        }
-        mat4_to_float(&d->model, m16);
-        glUniformMatrix4fv(loc(p, "u_model"), 1, GL_FALSE, m16);
-        Mat4 nm;
-        mat4_normal_matrix(&d->model, &nm);
-        float n9[9] = { (float)nm.m[0], (float)nm.m[1], (float)nm.m[2], (float)nm.m[4], (float)nm.m[5],
-                        (float)nm.m[6], (float)nm.m[8], (float)nm.m[9], (float)nm.m[10] };
-        glUniformMatrix3fv(loc(p, "u_normal_matrix"), 1, GL_FALSE, n9);
-        /* the lights change only with the DirectionalLights in scope */
-        const size_t *scope = f->scope_ids + d->scope_first;
-        if (!lights_set || d->scope_count != last_count ||
-            (d->scope_count && memcmp(scope, last_scope, d->scope_count * sizeof *scope) != 0)) {
-            set_lights(p, f, d);
-            lights_set = true;
-            last_scope = scope;
-            last_count = d->scope_count;
-        }
-        /* 4.6.3.4: solid shapes cull back faces; others are lit on both
-         * sides. A mirroring transform turns the winding around. */
-        bool mirrored = mat4_det3(&d->model) < 0.0;
-        glFrontFace(mirrored ? GL_CW : GL_CCW);
-        if (m->solid && m->primitive == MESH_TRIANGLES) {
-            glEnable(GL_CULL_FACE);
-            glCullFace(GL_BACK);
-        } else {
-            glDisable(GL_CULL_FACE);
-        }
-        glUniform1i(loc(p, "u_two_sided"), !m->solid);
-        glBindVertexArray(m->vao);
-        if (!m->has_colors)
-            glVertexAttrib3f(2, 1, 1, 1);
-        if (!m->has_normals)
-            glVertexAttrib3f(1, 0, 0, 1);
-        GLenum prim = m->primitive == MESH_TRIANGLES ? GL_TRIANGLES : m->primitive == MESH_LINES ? GL_LINES : GL_POINTS;
-        glDrawElements(prim, m->index_count, GL_UNSIGNED_INT, NULL);
+        Drawable *dr = &drs[nd++];
+        memset(dr, 0, sizeof *dr);
+        dr->first = k;
+        dr->batch = run >= 2 ? batch_for(r, draws + k, run) : NULL;
+        dr->count = dr->batch ? run : 1;
+        dr->key = dr->batch ? SHADER_LIT | SHADER_BATCHED | (unsigned)r->fog.kind << SHADER_FOG_SHIFT
+                            : shape_key(r, draws[k].item, m, f->base_url, &dr->texture);
+        dr->transparent = draws[k].transparent;
+        if ((dr->key & SHADER_LIT) && !dr->transparent)
+            deferrable += dr->batch ? (size_t)dr->batch->index_count / 3 : (size_t)m->index_count / 3;
+        k += dr->count - 1;
     }
+    bool deferred = r->lighting == RENDER_LIGHTING_DEFERRED ? deferrable > 0
+                  : r->lighting == RENDER_LIGHTING_AUTO && deferrable > DEFERRED_TRIANGLES_PER_PIXEL * (double)width * height;
+    /* without memory for our buffers, straight into the context's, and
+     * without memory for the G-buffer, all forward */
+    Framebuffers *fb = &r->framebuffers;
+    bool own = framebuffers_size(fb, width, height);
+    const DrawItem *sets[GBUFFER_MAX_SETS];
+    int nsets = deferred && own && framebuffers_gbuffer(fb) ? assign_light_sets(f, draws, drs, nd, sets) : 0;
+    glBindFramebuffer(GL_FRAMEBUFFER, own ? fb->colour_fbo : 0);
+    glViewport(0, 0, width, height);
+    glClearColor(0, 0, 0, 1);
+    glClearDepth(1.0);
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    draw_background(r, f, &projection);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    bool ok = true;
+    size_t k = 0;
+    if (nsets) {
+        /* the opaque shapes in scene order, as forward: the deferred ones
+         * into the G-buffer, the others into the colour; each pixel's
+         * stencil names its set of lights, 0 for none */
+        glBindFramebuffer(GL_FRAMEBUFFER, fb->gbuffer_fbo);
+        glEnable(GL_STENCIL_TEST);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+        for (; k < nd && ok && !drs[k].transparent; k++) {
+            for (GLuint b = 0; b <= GBUFFER_TARGETS; b++) {
+                GLboolean on = (b > 0) == (drs[k].light_set > 0);
+                glColorMaski(b, on, on, on, on);
+            }
+            glStencilFunc(GL_ALWAYS, drs[k].light_set, 0xFF);
+            ok = draw_drawable(r, f, draws, &drs[k], vp16, err, errn);
+        }
+        for (GLuint b = 0; b <= GBUFFER_TARGETS; b++)
+            glColorMaski(b, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        glBindFramebuffer(GL_FRAMEBUFFER, fb->colour_fbo);
+        ok = ok && light_pass(r, f, sets, nsets, vp16, err, errn);
+        glDisable(GL_STENCIL_TEST);
+        glEnable(GL_DEPTH_TEST);
+    }
+    for (; k < nd && ok; k++)
+        ok = draw_drawable(r, f, draws, &drs[k], vp16, err, errn);
+    if (own) {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, fb->colour_fbo);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+        glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    }
+    free(drs);
     glBindVertexArray(0);
     glDepthMask(GL_TRUE);
     free(draws);
@@ -1014,6 +1213,8 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
             k++;
         }
     }
+    if (!ok)
+        return false;
     if (moved && !index_rebuild(r)) {
         snprintf(err, errn, "out of memory");
         return false;

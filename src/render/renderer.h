@@ -16,6 +16,13 @@ typedef struct Renderer Renderer;
 Renderer *renderer_new(char *err, size_t errn);
 void renderer_free(Renderer *r);
 
+/* How opaque lit shapes are lit (framebuffers.h): AUTO defers when they have
+ * more than DEFERRED_TRIANGLES_PER_PIXEL triangles a pixel; the others
+ * force one way, for tests and benchmarks. Both give the same pixels. */
+typedef enum { RENDER_LIGHTING_AUTO, RENDER_LIGHTING_FORWARD, RENDER_LIGHTING_DEFERRED } RenderLighting;
+#define DEFERRED_TRIANGLES_PER_PIXEL 0.25
+void renderer_set_lighting(Renderer *r, RenderLighting how);
+
 /* Draws the frame into the current framebuffer of width x height. */
 bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err, size_t errn);
 

@@ -2,67 +2,84 @@
  * Fog kinds: 0 none, 1 linear, 2 exponential (FogKind). */
 #include "shaders.h"
 
+#include <stdio.h>
+
 #define STR2(x) #x
 #define STR(x) STR2(x)
 
+/* The shape shaders are compiled in variants (shader_variant_defines):
+ * llvmpipe runs both sides of every branch, so code a shape does not need
+ * (texture sampling, fog, lighting for unlit shapes) is left out at
+ * compile time rather than skipped at run time. */
 const char shape_vertex_shader[] =
-    "#version 330 core\n"
     "layout(location = 0) in vec3 a_position;\n"
     "layout(location = 1) in vec3 a_normal;\n"
     "layout(location = 2) in vec3 a_color;\n"
     "layout(location = 3) in vec2 a_texcoord;\n"
-    /* batched shapes: world-space vertices carrying their Material */
+    "uniform mat4 u_view_projection;\n"
+    "out vec3 v_world;\n"
+    "#if LIT\n"
+    "out vec3 v_normal;\n"
+    "#endif\n"
+    "#if VERTEX_COLOR\n"
+    "out vec3 v_color;\n"
+    "#endif\n"
+    "#if TEXTURED\n"
+    "out vec2 v_texcoord;\n"
+    "#endif\n"
+    "#if BATCHED\n"
+    /* world-space vertices carrying their Material (batch.h) */
     "layout(location = 4) in vec3 a_diffuse;\n"
     "layout(location = 5) in vec3 a_specular;\n"
     "layout(location = 6) in vec3 a_emissive;\n"
-    "layout(location = 7) in vec4 a_params;\n" /* ambientIntensity, shininess, lit */
-    "uniform mat4 u_model, u_view_projection;\n"
-    "uniform mat3 u_normal_matrix;\n"
-    "uniform bool u_batched;\n"
-    "out vec3 v_world, v_normal, v_color;\n"
-    "out vec2 v_texcoord;\n"
+    "layout(location = 7) in vec2 a_params;\n" /* ambientIntensity, shininess */
     "flat out vec3 v_diffuse, v_specular, v_emissive;\n"
-    "flat out vec4 v_params;\n"
+    "flat out vec2 v_params;\n"
+    "#else\n"
+    "uniform mat4 u_model;\n"
+    "uniform mat3 u_normal_matrix;\n"
+    "#endif\n"
     "void main() {\n"
-    "  vec4 world = u_batched ? vec4(a_position, 1.0) : u_model * vec4(a_position, 1.0);\n"
-    "  v_world = world.xyz;\n"
-    "  v_normal = u_batched ? a_normal : u_normal_matrix * a_normal;\n"
+    "#if BATCHED\n"
+    "  vec4 world = vec4(a_position, 1.0);\n"
     "  v_diffuse = a_diffuse;\n"
     "  v_specular = a_specular;\n"
     "  v_emissive = a_emissive;\n"
     "  v_params = a_params;\n"
+    "#else\n"
+    "  vec4 world = u_model * vec4(a_position, 1.0);\n"
+    "#endif\n"
+    "  v_world = world.xyz;\n"
+    "#if LIT\n"
+    "#if BATCHED\n"
+    "  v_normal = a_normal;\n"
+    "#else\n"
+    "  v_normal = u_normal_matrix * a_normal;\n"
+    "#endif\n"
+    "#endif\n"
+    "#if VERTEX_COLOR\n"
     "  v_color = a_color;\n"
+    "#endif\n"
+    "#if TEXTURED\n"
     "  v_texcoord = a_texcoord;\n"
+    "#endif\n"
     "  gl_Position = u_view_projection * world;\n"
     "}\n";
 
-const char shape_fragment_shader[] =
-    "#version 330 core\n"
+/* The lighting equations of 4.14, shared by the forward shader and the
+ * deferred light pass. The lights arrive sorted by kind: directional ones
+ * in [0, u_directional_end), point lights up to u_point_end, spot lights
+ * up to u_light_end, so no loop carries a branch on the kind. */
+const char lighting_functions[] =
     "#define MAX_LIGHTS " STR(SHADER_MAX_LIGHTS) "\n"
-    "in vec3 v_world, v_normal, v_color;\n"
-    "in vec2 v_texcoord;\n"
-    "flat in vec3 v_diffuse, v_specular, v_emissive;\n"
-    "flat in vec4 v_params;\n"
-    "out vec4 frag;\n"
-    "uniform bool u_lit, u_has_color, u_two_sided, u_lines, u_batched;\n"
-    "uniform vec3 u_diffuse, u_specular, u_emissive;\n"
-    "uniform float u_ambient_intensity, u_shininess, u_transparency;\n"
-    "uniform int u_tex_components;\n"
-    "uniform sampler2D u_texture;\n"
-    "uniform mat3 u_texture_matrix3;\n"
-    "uniform int u_light_count;\n"
-    "uniform int u_light_kind[MAX_LIGHTS];\n"
+    "uniform vec3 u_eye;\n"
+    "uniform int u_directional_end, u_point_end, u_light_end;\n"
     "uniform vec3 u_light_color[MAX_LIGHTS], u_light_location[MAX_LIGHTS];\n"
     "uniform vec3 u_light_direction[MAX_LIGHTS], u_light_attenuation[MAX_LIGHTS];\n"
     "uniform vec3 u_light_local_location[MAX_LIGHTS];\n"
     "uniform float u_light_intensity[MAX_LIGHTS], u_light_ambient[MAX_LIGHTS];\n"
     "uniform float u_light_radius[MAX_LIGHTS], u_light_beam[MAX_LIGHTS], u_light_cutoff[MAX_LIGHTS];\n"
     "uniform mat4 u_light_to_local[MAX_LIGHTS];\n"
-    "uniform int u_fog_kind;\n"
-    "uniform vec3 u_fog_color;\n"
-    "uniform float u_fog_range;\n"
-    "uniform mat4 u_fog_to_local;\n"
-    "uniform vec3 u_eye;\n"
     "float cdot(vec3 a, vec3 b) { return max(dot(a, b), 0.0); }\n"
     /* Table 2-7 */
     "float spot_factor(float a, float bw, float co) {\n"
@@ -70,77 +87,168 @@ const char shape_fragment_shader[] =
     "  if (a <= bw) return 1.0;\n"
     "  return (a - co) / (bw - co);\n"
     "}\n"
-    /* Table 2-8 */
-    "float fog_interpolant(float dv) {\n"
-    "  if (u_fog_kind == 0 || u_fog_range <= 0.0) return 1.0;\n"
-    "  if (dv >= u_fog_range) return 0.0;\n"
-    "  if (u_fog_kind == 1) return (u_fog_range - dv) / u_fog_range;\n"
-    "  return exp(-dv / (u_fog_range - dv));\n"
+    /* 1 / max(c1 + c2 dL + c3 dL^2, 1), dL in the light's coordinate
+     * system; 0 beyond the radius */
+    "float attenuation(int i, vec3 world) {\n"
+    "  vec3 lp = (u_light_to_local[i] * vec4(world, 1.0)).xyz;\n"
+    "  float dl = length(lp - u_light_local_location[i]);\n"
+    "  vec3 c = u_light_attenuation[i];\n"
+    "  return dl > u_light_radius[i] ? 0.0 : 1.0 / max(c.x + c.y * dl + c.z * dl * dl, 1.0);\n"
     "}\n"
+    /* one light's ambient + diffuse + specular, before attenuation and spot */
+    "vec3 light_terms(int i, vec3 L, vec3 N, vec3 V, vec3 od, vec3 ms, float ma, float shin) {\n"
+    "  vec3 H = normalize(L + V);\n"
+    /* pow(0, 0) is undefined in GLSL (NaN in llvmpipe); the lighting
+     * model's x^0 is 1 */
+    "  float spec = shin > 0.0 ? pow(cdot(N, H), shin * 128.0) : 1.0;\n"
+    "  vec3 ambient = u_light_ambient[i] * od * ma;\n"
+    "  vec3 diffuse = u_light_intensity[i] * od * cdot(N, L);\n"
+    "  vec3 specular = u_light_intensity[i] * ms * spec;\n"
+    "  return u_light_color[i] * (ambient + diffuse + specular);\n"
+    "}\n"
+    /* the lit colour, before fog; N is the unit normal facing the viewer's
+     * side for two-sided shapes */
+    "vec3 lit_colour(vec3 world, vec3 N, vec3 od, vec3 ms, vec3 me, float ma, float shin) {\n"
+    "  vec3 V = normalize(u_eye - world);\n"
+    "  vec3 sum = vec3(0.0);\n"
+    "  for (int i = 0; i < u_directional_end; i++)\n"
+    "    sum += light_terms(i, normalize(-u_light_direction[i]), N, V, od, ms, ma, shin);\n"
+    "  for (int i = u_directional_end; i < u_point_end; i++) {\n"
+    "    float att = attenuation(i, world);\n"
+    "    vec3 L = normalize(u_light_location[i] - world);\n"
+    "    sum += att * light_terms(i, L, N, V, od, ms, ma, shin);\n"
+    "  }\n"
+    "  for (int i = u_point_end; i < u_light_end; i++) {\n"
+    "    float att = attenuation(i, world);\n"
+    "    vec3 L = normalize(u_light_location[i] - world);\n"
+    "    float ca = clamp(-dot(L, normalize(u_light_direction[i])), -1.0, 1.0);\n"
+    "    float spot = spot_factor(acos(ca), u_light_beam[i], u_light_cutoff[i]);\n"
+    "    sum += att * spot * light_terms(i, L, N, V, od, ms, ma, shin);\n"
+    "  }\n"
+    "  return me + sum;\n"
+    "}\n"
+    "#if FOG_KIND\n"
+    "uniform vec3 u_fog_color;\n"
+    "uniform float u_fog_range;\n"
+    "uniform mat4 u_fog_to_local;\n"
+    "#endif\n"
+    /* Table 2-8, dV in the fog's coordinate system */
+    "vec3 fogged(vec3 world, vec3 colour) {\n"
+    "#if FOG_KIND\n"
+    "  vec3 fp = (u_fog_to_local * vec4(world, 1.0)).xyz;\n"
+    "  vec3 fe = (u_fog_to_local * vec4(u_eye, 1.0)).xyz;\n"
+    "  float dv = length(fp - fe), f0 = 1.0;\n"
+    "  if (dv >= u_fog_range) f0 = 0.0;\n"
+    "#if FOG_KIND == 1\n"
+    "  else f0 = (u_fog_range - dv) / u_fog_range;\n"
+    "#else\n"
+    "  else f0 = exp(-dv / (u_fog_range - dv));\n"
+    "#endif\n"
+    "  colour = u_fog_color * (1.0 - f0) + f0 * colour;\n"
+    "#endif\n"
+    "  return colour;\n"
+    "}\n";
+
+/* GBUFFER: instead of the colour, the inputs of the lighting equations
+ * for the deferred light pass (framebuffers.h). */
+const char shape_fragment_shader[] =
+    "in vec3 v_world;\n"
+    "#if GBUFFER\n"
+    /* location 0 is the colour (framebuffers.h) */
+    "layout(location = 1) out vec4 g_position;\n" /* world xyz, shininess */
+    "layout(location = 2) out vec4 g_normal;\n"   /* facing the viewer's side, ambientIntensity */
+    "layout(location = 3) out vec4 g_diffuse;\n"  /* od of Tables 2-5/2-6 */
+    "layout(location = 4) out vec4 g_specular;\n"
+    "layout(location = 5) out vec4 g_emissive;\n"
+    "#else\n"
+    "layout(location = 0) out vec4 frag;\n"
+    "#endif\n"
+    "#if VERTEX_COLOR\n"
+    "in vec3 v_color;\n"
+    "#endif\n"
+    "#if TEXTURED\n"
+    "in vec2 v_texcoord;\n"
+    "uniform int u_tex_components;\n"
+    "uniform sampler2D u_texture;\n"
+    "uniform mat3 u_texture_matrix3;\n"
+    "#endif\n"
+    "#if BATCHED\n"
+    "flat in vec3 v_diffuse, v_specular, v_emissive;\n"
+    "flat in vec2 v_params;\n"
+    "#else\n"
+    /* u_diffuse of an unlit shape: its colour without Color or texture */
+    "uniform vec3 u_diffuse, u_specular, u_emissive;\n"
+    "uniform float u_ambient_intensity, u_shininess, u_transparency;\n"
+    "#endif\n"
+    "#if LIT\n"
+    "in vec3 v_normal;\n"
+    "uniform bool u_two_sided;\n"
+    "#endif\n"
     "void main() {\n"
-    /* the Material: uniforms, or the vertex's for a batch (opaque) */
-    "  bool lit = u_batched ? v_params.z > 0.5 : u_lit;\n"
-    "  vec3 m_diffuse = u_batched ? v_diffuse : u_diffuse;\n"
-    "  vec3 m_specular = u_batched ? v_specular : u_specular;\n"
-    "  vec3 m_emissive = u_batched ? v_emissive : u_emissive;\n"
-    "  float m_ambient = u_batched ? v_params.x : u_ambient_intensity;\n"
-    "  float m_shininess = u_batched ? v_params.y : u_shininess;\n"
-    "  float m_transparency = u_batched ? 0.0 : u_transparency;\n"
+    /* the Material: the vertex's for a batch (opaque), else uniforms */
+    "#if BATCHED\n"
+    "  vec3 m_diffuse = v_diffuse, m_specular = v_specular, m_emissive = v_emissive;\n"
+    "  float m_ambient = v_params.x, m_shininess = v_params.y, m_transparency = 0.0;\n"
+    "#else\n"
+    "  vec3 m_diffuse = u_diffuse, m_specular = u_specular, m_emissive = u_emissive;\n"
+    "  float m_ambient = u_ambient_intensity, m_shininess = u_shininess, m_transparency = u_transparency;\n"
+    "#endif\n"
     /* Tables 2-5 and 2-6: the base colour and alpha */
-    "  vec3 base = u_has_color ? v_color : (lit ? m_diffuse : vec3(1.0));\n"
-    "  float alpha = lit ? 1.0 - m_transparency : 1.0;\n"
-    "  vec3 od = base;\n"
-    "  if (u_tex_components > 0) {\n"
-    "    vec2 st = (u_texture_matrix3 * vec3(v_texcoord, 1.0)).xy;\n"
-    "    vec4 t = texture(u_texture, st);\n"
-    "    if (u_tex_components <= 2) od = t.r * base; else od = t.rgb;\n"
-    "    if (u_tex_components == 2 || u_tex_components == 4) alpha = t.a;\n"
-    "  }\n"
+    "#if VERTEX_COLOR\n"
+    "  vec3 od = v_color;\n"
+    "#else\n"
+    "  vec3 od = m_diffuse;\n"
+    "#endif\n"
+    "  float alpha = 1.0 - m_transparency;\n"
+    "#if TEXTURED\n"
+    "  vec2 st = (u_texture_matrix3 * vec3(v_texcoord, 1.0)).xy;\n"
+    "  vec4 t = texture(u_texture, st);\n"
+    "  if (u_tex_components <= 2) od = t.r * od; else od = t.rgb;\n"
+    "  if (u_tex_components == 2 || u_tex_components == 4) alpha = t.a;\n"
+    "#endif\n"
+    "#if LIT\n"
+    "  vec3 n = u_two_sided && !gl_FrontFacing ? -v_normal : v_normal;\n"
+    "#endif\n"
+    "#if GBUFFER\n"
+    "  g_position = vec4(v_world, m_shininess);\n"
+    "  g_normal = vec4(n, m_ambient);\n"
+    "  g_diffuse = vec4(od, 1.0);\n"
+    "  g_specular = vec4(m_specular, 1.0);\n"
+    "  g_emissive = vec4(m_emissive, 1.0);\n"
+    "#else\n"
+    "#if LIT\n"
+    "  vec3 colour = lit_colour(v_world, normalize(n), od, m_specular, m_emissive, m_ambient, m_shininess);\n"
+    "#else\n"
     "  vec3 colour = od;\n"
-    "  if (lit && !u_lines) {\n"
-    "    vec3 N = normalize(v_normal);\n"
-    "    if (u_two_sided && !gl_FrontFacing) N = -N;\n"
-    "    vec3 V = normalize(u_eye - v_world);\n"
-    "    vec3 sum = vec3(0.0);\n"
-    "    for (int i = 0; i < u_light_count; i++) {\n"
-    "      vec3 L; float att = 1.0, spot = 1.0;\n"
-    "      if (u_light_kind[i] == 0) {\n"
-    "        L = normalize(-u_light_direction[i]);\n"
-    "      } else {\n"
-    /* dL and radius in the light's coordinate system */
-    "        vec3 lp = (u_light_to_local[i] * vec4(v_world, 1.0)).xyz;\n"
-    "        float dl = length(lp - u_light_local_location[i]);\n"
-    "        if (dl > u_light_radius[i]) continue;\n"
-    "        vec3 c = u_light_attenuation[i];\n"
-    "        att = 1.0 / max(c.x + c.y * dl + c.z * dl * dl, 1.0);\n"
-    "        L = normalize(u_light_location[i] - v_world);\n"
-    "        if (u_light_kind[i] == 2) {\n"
-    "          float ca = clamp(-dot(L, normalize(u_light_direction[i])), -1.0, 1.0);\n"
-    "          spot = spot_factor(acos(ca), u_light_beam[i], u_light_cutoff[i]);\n"
-    "        }\n"
-    "      }\n"
-    "      vec3 H = normalize(L + V);\n"
-    "      float spec = pow(cdot(N, H), m_shininess * 128.0);\n"
-    "      vec3 ambient = u_light_ambient[i] * od * m_ambient;\n"
-    "      vec3 diffuse = u_light_intensity[i] * od * cdot(N, L);\n"
-    "      vec3 specular = u_light_intensity[i] * m_specular * spec;\n"
-    "      sum += att * spot * u_light_color[i] * (ambient + diffuse + specular);\n"
-    "    }\n"
-    "    colour = m_emissive + sum;\n"
-    "  }\n"
-    "  float f0 = 1.0;\n"
-    "  if (u_fog_kind != 0) {\n"
-    "    vec3 fp = (u_fog_to_local * vec4(v_world, 1.0)).xyz;\n"
-    "    vec3 fe = (u_fog_to_local * vec4(u_eye, 1.0)).xyz;\n"
-    "    f0 = fog_interpolant(length(fp - fe));\n"
-    "  }\n"
-    "  frag = vec4(clamp(u_fog_color * (1.0 - f0) + f0 * colour, 0.0, 1.0), clamp(alpha, 0.0, 1.0));\n"
+    "#endif\n"
+    "  frag = vec4(clamp(fogged(v_world, colour), 0.0, 1.0), clamp(alpha, 0.0, 1.0));\n"
+    "#endif\n"
+    "}\n";
+
+/* The deferred light pass: a full-screen triangle whose pixels read the
+ * G-buffer the GBUFFER variant wrote and light it as the forward shader
+ * would have (the stencil keeps it to the pixels of one set of lights). */
+const char deferred_vertex_shader[] =
+    "void main() {\n"
+    "  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)) * 2.0 - 1.0;\n"
+    "  gl_Position = vec4(p, 0.0, 1.0);\n"
+    "}\n";
+
+const char deferred_fragment_shader[] =
+    "uniform sampler2D u_g_position, u_g_normal, u_g_diffuse, u_g_specular, u_g_emissive;\n"
+    "out vec4 frag;\n"
+    "void main() {\n"
+    "  ivec2 at = ivec2(gl_FragCoord.xy);\n"
+    "  vec4 p = texelFetch(u_g_position, at, 0), n = texelFetch(u_g_normal, at, 0);\n"
+    "  vec3 od = texelFetch(u_g_diffuse, at, 0).rgb;\n"
+    "  vec3 ms = texelFetch(u_g_specular, at, 0).rgb, me = texelFetch(u_g_emissive, at, 0).rgb;\n"
+    "  vec3 colour = lit_colour(p.xyz, normalize(n.xyz), od, ms, me, n.w, p.w);\n"
+    "  frag = vec4(clamp(fogged(p.xyz, colour), 0.0, 1.0), 1.0);\n"
     "}\n";
 
 /* A full-screen triangle; the direction of each pixel, in the
  * Background's coordinate system, picks the sky or ground colour. */
 const char background_vertex_shader[] =
-    "#version 330 core\n"
     "uniform mat4 u_inverse_rotation;\n" /* clip -> background directions */
     "out vec3 v_dir;\n"
     "void main() {\n"
@@ -154,7 +262,6 @@ const char background_vertex_shader[] =
  * groundAngle[k-1] from the nadir, linearly between; the ground covers
  * the sky where it is given. */
 const char background_fragment_shader[] =
-    "#version 330 core\n"
     "#define MAX_COLORS 16\n"
     "in vec3 v_dir;\n"
     "out vec4 frag;\n"
@@ -180,3 +287,12 @@ const char background_fragment_shader[] =
     "    c = ramp(from_nadir, u_ground_count, u_ground, u_ground_angle);\n"
     "  frag = vec4(c, 1.0);\n"
     "}\n";
+
+void shader_variant_defines(unsigned key, char *buf, size_t n)
+{
+    snprintf(buf, n,
+             "#define LIT %d\n#define BATCHED %d\n#define VERTEX_COLOR %d\n#define TEXTURED %d\n"
+             "#define GBUFFER %d\n#define FOG_KIND %u\n",
+             (key & SHADER_LIT) != 0, (key & SHADER_BATCHED) != 0, (key & SHADER_VERTEX_COLOR) != 0,
+             (key & SHADER_TEXTURED) != 0, (key & SHADER_GBUFFER) != 0, key >> SHADER_FOG_SHIFT);
+}

@@ -5,8 +5,28 @@
 
 #define SHADER_MAX_LIGHTS 32 /* per shape; the issue asks for no limit below 8 */
 
+#include <stddef.h>
+
+/* The shape shaders' variants: a key of these bits, the fog kind
+ * (FogKind) above them. A shader is the #version line, the variant's
+ * #defines, lighting_functions for fragment shaders, then its source. */
+enum {
+    SHADER_LIT = 1,          /* a Material and triangles (2.14 lit) */
+    SHADER_BATCHED = 2,      /* batch.h vertices */
+    SHADER_VERTEX_COLOR = 4, /* a Color node */
+    SHADER_TEXTURED = 8,
+    SHADER_GBUFFER = 16,     /* writes the G-buffer (framebuffers.h) */
+    SHADER_FOG_SHIFT = 5,
+};
+#define SHADER_VARIANTS 96 /* 32 x the three fog kinds */
+
+void shader_variant_defines(unsigned key, char *buf, size_t n);
+
 extern const char shape_vertex_shader[];
+extern const char lighting_functions[];
 extern const char shape_fragment_shader[];
+extern const char deferred_vertex_shader[];
+extern const char deferred_fragment_shader[];
 extern const char background_vertex_shader[];
 extern const char background_fragment_shader[];
 
