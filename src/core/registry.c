@@ -71,8 +71,17 @@ NodeType *node_type_new(const char *name, unsigned kinds)
         return NULL;
     }
     t->kinds = kinds;
+    t->standard = -1;
+    for (int k = 0; k < WF_COUNT; k++)
+        t->well_known[k] = -1;
     return t;
 }
+
+static const char *const well_known_names[WF_COUNT] = {
+#define WELL_KNOWN_NAME(name) #name,
+    WELL_KNOWN_FIELDS(WELL_KNOWN_NAME)
+#undef WELL_KNOWN_NAME
+};
 
 int node_type_add_field(NodeType *t, const char *name, Access access,
                         ValueType type, unsigned allowed, Value *default_value)
@@ -98,6 +107,9 @@ int node_type_add_field(NodeType *t, const char *name, Access access,
     } else {
         value_init(&f->default_value, type);
     }
+    for (int k = 0; k < WF_COUNT; k++)
+        if (t->well_known[k] < 0 && strcmp(name, well_known_names[k]) == 0)
+            t->well_known[k] = t->field_count;
     return t->field_count++;
 }
 

@@ -26,6 +26,20 @@ typedef struct {
 struct ProtoDef;
 struct NodeBehaviour; /* filled in by later layers (events, nodes) */
 
+/* Fields the scene walk and the renderer read for every node every frame:
+ * found by index (NodeType.well_known) rather than by comparing names. */
+#define WELL_KNOWN_FIELDS(X)                                                                          \
+    X(children) X(translation) X(rotation) X(scale) X(scaleOrientation) X(center) X(geometry)         \
+    X(appearance) X(material) X(texture) X(textureTransform) X(diffuseColor) X(specularColor)         \
+    X(emissiveColor) X(ambientIntensity) X(shininess) X(transparency) X(coord) X(normal) X(color)     \
+    X(texCoord) X(choice) X(whichChoice) X(level)
+typedef enum {
+#define WELL_KNOWN_ENUM(name) WF_##name,
+    WELL_KNOWN_FIELDS(WELL_KNOWN_ENUM)
+#undef WELL_KNOWN_ENUM
+    WF_COUNT
+} WellKnownField;
+
 typedef struct NodeType {
     char *name;                   /* owned */
     unsigned kinds;               /* NK_ mask: where it may stand */
@@ -35,6 +49,8 @@ typedef struct NodeType {
     struct ProtoDef *proto;       /* PROTO/EXTERNPROTO types; not owned */
     const struct NodeBehaviour *behaviour;
     bool is_script;
+    int standard;                 /* StandardNode (catalog.h); -1 for others */
+    int well_known[WF_COUNT];     /* field index, -1 when the type has none */
 } NodeType;
 
 /* Field lookup by its exact name. Returns -1 when absent. */

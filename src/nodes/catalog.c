@@ -64,6 +64,7 @@ bool catalog_register(Registry *r, DiagList *diags)
         if (!t)
             return false;
         t->behaviour = node_behaviour(t->name);
+        t->standard = (int)k;
         for (size_t j = 0; j < catalog_nodes[k].count; j++) {
             const CatalogField *f = &catalog_fields[next++];
             Value v;

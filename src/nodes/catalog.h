@@ -9,4 +9,16 @@
  * a diagnostic) if a default does not parse or memory runs out. */
 bool catalog_register(Registry *r, DiagList *diags);
 
+/* NodeType.standard of the standard types: STANDARD_Transform, ... */
+typedef enum {
+#define NODE(name, kinds) STANDARD_##name,
+#define FIELD(access, type, name, def, allowed)
+#define END_NODE(name)
+#include "catalog.def"
+#undef NODE
+#undef FIELD
+#undef END_NODE
+    STANDARD_COUNT
+} StandardNode;
+
 #endif

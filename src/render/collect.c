@@ -1,6 +1,7 @@
 /* The scene walk that prepares a frame. See collect.h. */
 #include "collect.h"
 
+#include "../nodes/catalog.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,7 +19,7 @@ const Value *node_field(const Node *n, const char *name)
     return k >= 0 ? &n->values[k] : NULL;
 }
 
-static bool is_type(const Node *n, const char *name) { return strcmp(n->type->name, name) == 0; }
+static bool is_type(const Node *n, StandardNode type) { return n->type->standard == (int)type; }
 
 static bool grow(void **items, size_t *cap, size_t need, size_t size)
 {
@@ -38,9 +39,9 @@ static bool grow(void **items, size_t *cap, size_t need, size_t size)
 /* 6.52: P' = T C R SR S -SR -C P */
 static void transform_matrix(const Node *n, Mat4 *m)
 {
-    const float *t = node_field(n, "translation")->u.v, *c = node_field(n, "center")->u.v;
-    const float *r = node_field(n, "rotation")->u.v, *s = node_field(n, "scale")->u.v;
-    const float *so = node_field(n, "scaleOrientation")->u.v;
+    const float *t = node_known(n, WF_translation)->u.v, *c = node_known(n, WF_center)->u.v;
+    const float *r = node_known(n, WF_rotation)->u.v, *s = node_known(n, WF_scale)->u.v;
+    const float *so = node_known(n, WF_scaleOrientation)->u.v;
     mat4_translate(m, t[0], t[1], t[2]);
     mat4_translate(m, c[0], c[1], c[2]);
     mat4_rotate(m, r[0], r[1], r[2], r[3]);
@@ -86,7 +87,7 @@ static void walk_children(Walk *w, const Value *children, const Mat4 *m)
     /* 4.6.6: the group's DirectionalLights light all of its subtree */
     for (size_t k = 0; k < children->u.mf.count && w->viewer_known; k++) {
         const Node *c = node_standing_for(kids[k]);
-        if (!c || !is_type(c, "DirectionalLight"))
+        if (!c || !is_type(c, STANDARD_DirectionalLight))
             continue;
         Frame *f = w->f;
         if (!grow((void **)&f->lights, &f->lights_cap, f->nlights + 1, sizeof *f->lights) ||
@@ -104,7 +105,7 @@ static void walk_children(Walk *w, const Value *children, const Mat4 *m)
 
 static void walk_shape(Walk *w, const Node *n, const Mat4 *m)
 {
-    const Value *g = node_field(n, "geometry"), *a = node_field(n, "appearance");
+    const Value *g = node_known(n, WF_geometry), *a = node_known(n, WF_appearance);
     const Node *geometry = g->u.node ? node_standing_for(g->u.node) : NULL;
     if (!geometry || !w->viewer_known)
         return;
@@ -118,7 +119,7 @@ static void walk_shape(Walk *w, const Node *n, const Mat4 *m)
     d->shape = n;
     d->geometry = geometry;
     d->appearance = a->u.node ? node_standing_for(a->u.node) : NULL;
-    if (d->appearance && strcmp(d->appearance->type->name, "Appearance") != 0)
+    if (d->appearance && !is_type(d->appearance, STANDARD_Appearance))
         d->appearance = NULL; /* a wrong kind of node there: a load warning */
     d->model = *m;
     d->scope_first = f->nscope;
@@ -131,12 +132,12 @@ static void walk_shape(Walk *w, const Node *n, const Mat4 *m)
 /* 6.26: the level whose range interval holds the viewer's distance. */
 static const Node *lod_level(Walk *w, const Node *n, const Mat4 *m)
 {
-    const Value *levels = node_field(n, "level"), *range = node_field(n, "range");
+    const Value *levels = node_known(n, WF_level), *range = node_field(n, "range");
     size_t count = levels->u.mf.count;
     if (!count)
         return NULL;
     /* the viewer in the LOD's own coordinates, scale included */
-    const float *c = node_field(n, "center")->u.v;
+    const float *c = node_known(n, WF_center)->u.v;
     Mat4 inv;
     double e[3] = { w->f->eye[0], w->f->eye[1], w->f->eye[2] };
     if (mat4_invert(m, &inv))
@@ -219,47 +220,47 @@ static void walk_node(Walk *w, const Node *raw, const Mat4 *parent)
     w->nesting++;
     Mat4 m = *parent;
     Frame *f = w->f;
-    if (is_type(n, "Transform")) {
+    if (is_type(n, STANDARD_Transform)) {
         transform_matrix(n, &m);
-        walk_children(w, node_field(n, "children"), &m);
-    } else if (is_type(n, "Group") || is_type(n, "Anchor") || is_type(n, "Collision")) {
-        walk_children(w, node_field(n, "children"), &m);
-    } else if (is_type(n, "Billboard")) {
+        walk_children(w, node_known(n, WF_children), &m);
+    } else if (is_type(n, STANDARD_Group) || is_type(n, STANDARD_Anchor) || is_type(n, STANDARD_Collision)) {
+        walk_children(w, node_known(n, WF_children), &m);
+    } else if (is_type(n, STANDARD_Billboard)) {
         if (w->viewer_known)
             billboard_matrix(w, n, &m);
-        walk_children(w, node_field(n, "children"), &m);
-    } else if (is_type(n, "Switch")) {
-        const Value *choice = node_field(n, "choice");
-        int32_t which = node_field(n, "whichChoice")->u.i;
+        walk_children(w, node_known(n, WF_children), &m);
+    } else if (is_type(n, STANDARD_Switch)) {
+        const Value *choice = node_known(n, WF_choice);
+        int32_t which = node_known(n, WF_whichChoice)->u.i;
         if (!w->viewer_known)
             walk_children(w, choice, &m); /* a bound node may be in any */
         else if (which >= 0 && (size_t)which < choice->u.mf.count)
             walk_node(w, ((Node *const *)choice->u.mf.data)[which], &m);
-    } else if (is_type(n, "LOD")) {
+    } else if (is_type(n, STANDARD_LOD)) {
         if (w->viewer_known) {
             const Node *level = lod_level(w, n, &m);
             if (level)
                 walk_node(w, level, &m);
         } else {
             /* bindables may sit in any level: look in all of them */
-            walk_children(w, node_field(n, "level"), &m);
+            walk_children(w, node_known(n, WF_level), &m);
         }
-    } else if (is_type(n, "Shape")) {
+    } else if (is_type(n, STANDARD_Shape)) {
         walk_shape(w, n, &m);
-    } else if (is_type(n, "PointLight") || is_type(n, "SpotLight")) {
+    } else if (is_type(n, STANDARD_PointLight) || is_type(n, STANDARD_SpotLight)) {
         if (w->viewer_known) {
             if (!grow((void **)&f->lights, &f->lights_cap, f->nlights + 1, sizeof *f->lights))
                 w->ok = false;
             else
                 f->lights[f->nlights++] = (LightItem){ n, m };
         }
-    } else if (is_type(n, "Viewpoint")) {
+    } else if (is_type(n, STANDARD_Viewpoint)) {
         bind_node(w, n, &m, w->bound ? w->bound->viewpoint : NULL, &f->viewpoint, &f->viewpoint_model);
-    } else if (is_type(n, "NavigationInfo")) {
+    } else if (is_type(n, STANDARD_NavigationInfo)) {
         bind_node(w, n, &m, w->bound ? w->bound->navigation : NULL, &f->navigation, NULL);
-    } else if (is_type(n, "Background")) {
+    } else if (is_type(n, STANDARD_Background)) {
         bind_node(w, n, &m, w->bound ? w->bound->background : NULL, &f->background, &f->background_model);
-    } else if (is_type(n, "Fog")) {
+    } else if (is_type(n, STANDARD_Fog)) {
         bind_node(w, n, &m, w->bound ? w->bound->fog : NULL, &f->fog, &f->fog_model);
     }
     w->nesting--;

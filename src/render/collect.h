@@ -57,5 +57,11 @@ const Node *node_standing_for(const Node *n);
 
 /* Field access by name, for readability in the renderer. */
 const Value *node_field(const Node *n, const char *name);
+/* The same for the fields every frame reads (registry.h). */
+static inline const Value *node_known(const Node *n, WellKnownField name)
+{
+    int k = n->type->well_known[name];
+    return k >= 0 ? &n->values[k] : NULL;
+}
 
 #endif

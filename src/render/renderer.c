@@ -1,6 +1,7 @@
 /* The renderer: shader programs, the mesh cache, uniforms per shape. */
 #include "renderer.h"
 
+#include "../nodes/catalog.h"
 #include "../nodes/mesh.h"
 #include "../core/resource.h"
 #include "batch.h"
@@ -203,16 +204,16 @@ void renderer_free(Renderer *r)
 /* The node in field `name` when it is of type `type`: a node of another
  * kind there is only a warning at load time (a Box as a material), and
  * then it is as if the field were NULL. */
-static const Node *typed_node(const Node *n, const char *name, const char *type)
+static const Node *typed_node(const Node *n, WellKnownField name, StandardNode type)
 {
-    const Value *v = node_field(n, name);
+    const Value *v = node_known(n, name);
     const Node *c = v && v->type == VT_SFNode && v->u.node ? node_standing_for(v->u.node) : NULL;
-    return c && strcmp(c->type->name, type) == 0 ? c : NULL;
+    return c && c->type->standard == (int)type ? c : NULL;
 }
 
-static const Node *field_node(const Node *n, const char *name)
+static const Node *field_node(const Node *n, WellKnownField name)
 {
-    const Value *v = node_field(n, name);
+    const Value *v = node_known(n, name);
     return v && v->type == VT_SFNode && v->u.node ? node_standing_for(v->u.node) : NULL;
 }
 
@@ -221,7 +222,7 @@ static const Node *field_node(const Node *n, const char *name)
 static uint32_t geometry_signature(const Node *g)
 {
     uint32_t s = g->changes * 2654435761u;
-    static const char *const parts[] = { "coord", "normal", "color", "texCoord" };
+    static const WellKnownField parts[] = { WF_coord, WF_normal, WF_color, WF_texCoord };
     for (int k = 0; k < 4; k++) {
         const Node *p = field_node(g, parts[k]);
         if (p)
@@ -628,9 +629,9 @@ static void texture_matrix(const Node *tt, float out[9])
 {
     double m[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
     if (tt) {
-        const float *c = node_field(tt, "center")->u.v, *s = node_field(tt, "scale")->u.v;
-        const float *t = node_field(tt, "translation")->u.v;
-        double a = node_field(tt, "rotation")->u.f, ca = cos(a), sa = sin(a);
+        const float *c = node_known(tt, WF_center)->u.v, *s = node_known(tt, WF_scale)->u.v;
+        const float *t = node_known(tt, WF_translation)->u.v;
+        double a = node_known(tt, WF_rotation)->u.f, ca = cos(a), sa = sin(a);
         /* applied to Tc in order: T, C, R, S, -C */
         double tx = t[0] + c[0], ty = t[1] + c[1];
         double r00 = ca * s[0], r01 = -sa * s[0], r10 = sa * s[1], r11 = ca * s[1];
@@ -703,10 +704,10 @@ static bool blends(Renderer *r, const DrawItem *d, const char *base)
 {
     if (!d->appearance)
         return false;
-    const Node *mat = typed_node(d->appearance, "material", "Material");
-    if (mat && node_field(mat, "transparency")->u.f > 0.0f)
+    const Node *mat = typed_node(d->appearance, WF_material, STANDARD_Material);
+    if (mat && node_known(mat, WF_transparency)->u.f > 0.0f)
         return true;
-    const Node *tex = field_node(d->appearance, "texture");
+    const Node *tex = field_node(d->appearance, WF_texture);
     const GpuTexture *gt = tex ? texture_for(r, tex, base) : NULL;
     return gt && (gt->components == 2 || gt->components == 4);
 }
@@ -715,8 +716,8 @@ static bool blends(Renderer *r, const DrawItem *d, const char *base)
 static unsigned shape_key(Renderer *r, const DrawItem *d, const GpuMesh *m, const char *base, GpuTexture **gt)
 {
     bool lines = m->primitive != MESH_TRIANGLES;
-    const Node *material = d->appearance ? typed_node(d->appearance, "material", "Material") : NULL;
-    const Node *texture = d->appearance ? field_node(d->appearance, "texture") : NULL;
+    const Node *material = d->appearance ? typed_node(d->appearance, WF_material, STANDARD_Material) : NULL;
+    const Node *texture = d->appearance ? field_node(d->appearance, WF_texture) : NULL;
     *gt = texture && !lines ? texture_for(r, texture, base) : NULL;
     unsigned key = (unsigned)r->fog.kind << SHADER_FOG_SHIFT;
     if (material && !lines)
@@ -731,19 +732,19 @@ static unsigned shape_key(Renderer *r, const DrawItem *d, const GpuMesh *m, cons
 /* Material and texture uniforms (Tables 2-5, 2-6); whether it blends. */
 static bool set_appearance(Program *p, const DrawItem *d, const GpuMesh *m, const GpuTexture *gt)
 {
-    const Node *material = d->appearance ? typed_node(d->appearance, "material", "Material") : NULL;
-    const Node *tt = d->appearance ? typed_node(d->appearance, "textureTransform", "TextureTransform") : NULL;
+    const Node *material = d->appearance ? typed_node(d->appearance, WF_material, STANDARD_Material) : NULL;
+    const Node *tt = d->appearance ? typed_node(d->appearance, WF_textureTransform, STANDARD_TextureTransform) : NULL;
     bool lines = m->primitive != MESH_TRIANGLES;
     static const float white[3] = { 1, 1, 1 };
     if (material) {
         /* 6.24, 6.36: lines and points are unlit; without colours they take
          * the emissiveColor */
-        set_vec3(p, "u_diffuse", node_field(material, lines ? "emissiveColor" : "diffuseColor")->u.v);
-        set_vec3(p, "u_specular", node_field(material, "specularColor")->u.v);
-        set_vec3(p, "u_emissive", node_field(material, "emissiveColor")->u.v);
-        glUniform1f(loc(p, "u_ambient_intensity"), node_field(material, "ambientIntensity")->u.f);
-        glUniform1f(loc(p, "u_shininess"), node_field(material, "shininess")->u.f);
-        glUniform1f(loc(p, "u_transparency"), node_field(material, "transparency")->u.f);
+        set_vec3(p, "u_diffuse", node_known(material, lines ? WF_emissiveColor : WF_diffuseColor)->u.v);
+        set_vec3(p, "u_specular", node_known(material, WF_specularColor)->u.v);
+        set_vec3(p, "u_emissive", node_known(material, WF_emissiveColor)->u.v);
+        glUniform1f(loc(p, "u_ambient_intensity"), node_known(material, WF_ambientIntensity)->u.f);
+        glUniform1f(loc(p, "u_shininess"), node_known(material, WF_shininess)->u.f);
+        glUniform1f(loc(p, "u_transparency"), node_known(material, WF_transparency)->u.f);
     } else {
         set_vec3(p, "u_diffuse", white); /* Table 2-5: unlit white */
         glUniform1f(loc(p, "u_transparency"), 0.0f);
@@ -757,7 +758,7 @@ static bool set_appearance(Program *p, const DrawItem *d, const GpuMesh *m, cons
         glBindTexture(GL_TEXTURE_2D, gt->id);
         glUniform1i(loc(p, "u_texture"), 0);
     }
-    return (material && node_field(material, "transparency")->u.f > 0.0f) ||
+    return (material && node_known(material, WF_transparency)->u.f > 0.0f) ||
            (gt && (gt->components == 2 || gt->components == 4));
 }
 
@@ -828,9 +829,9 @@ static bool batchable(const Draw *d)
     const GpuMesh *m = d->mesh;
     const Node *app = d->item->appearance;
     if (d->transparent || !m->cpu_positions || m->has_colors || m->primitive != MESH_TRIANGLES || !app ||
-        !typed_node(app, "material", "Material"))
+        !typed_node(app, WF_material, STANDARD_Material))
         return false;
-    return !node_field(app, "texture")->u.node;
+    return !node_known(app, WF_texture)->u.node;
 }
 
 /* Draws that can share one batch: the same culling, winding and lights. */
@@ -856,12 +857,12 @@ static void batch_part(const Draw *d, BatchPart *b)
     b->index_count = (uint32_t)m->index_count;
     b->mesh_signature = m->signature;
     b->model = d->item->model;
-    const Node *mat = typed_node(d->item->appearance, "material", "Material");
-    memcpy(b->diffuse, node_field(mat, "diffuseColor")->u.v, sizeof b->diffuse);
-    memcpy(b->specular, node_field(mat, "specularColor")->u.v, sizeof b->specular);
-    memcpy(b->emissive, node_field(mat, "emissiveColor")->u.v, sizeof b->emissive);
-    b->ambient_intensity = node_field(mat, "ambientIntensity")->u.f;
-    b->shininess = node_field(mat, "shininess")->u.f;
+    const Node *mat = typed_node(d->item->appearance, WF_material, STANDARD_Material);
+    memcpy(b->diffuse, node_known(mat, WF_diffuseColor)->u.v, sizeof b->diffuse);
+    memcpy(b->specular, node_known(mat, WF_specularColor)->u.v, sizeof b->specular);
+    memcpy(b->emissive, node_known(mat, WF_emissiveColor)->u.v, sizeof b->emissive);
+    b->ambient_intensity = node_known(mat, WF_ambientIntensity)->u.f;
+    b->shininess = node_known(mat, WF_shininess)->u.f;
 }
 
 /* The GPU buffers of a batch, made again only when a part changed. */
