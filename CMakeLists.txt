@@ -104,6 +104,7 @@ target_link_libraries(vrml_image PRIVATE PkgConfig::OIIO)
 
 add_library(vrml_render STATIC
   src/render/batch.c
+  src/render/cull.c
   src/render/framebuffers.c
   src/render/collect.c
   src/render/context_osmesa.c

@@ -49,10 +49,11 @@ add_test(NAME test_image_io COMMAND test_image_io)
 
 # Render tests (OSMesa, headless). Mesa's own leaks are suppressed for
 # LeakSanitizer in the sanitizer build (render/lsan.supp).
-foreach(t test_render test_render_nodes test_animated test_corpus_snap)
+foreach(t test_cull test_render test_render_nodes test_animated test_corpus_snap)
   add_executable(${t} ${t}.c)
   target_link_libraries(${t} PRIVATE vrml_render PkgConfig::CMOCKA)
 endforeach()
+add_test(NAME test_cull COMMAND test_cull)
 add_test(NAME test_render COMMAND test_render)
 add_test(NAME test_render_nodes COMMAND test_render_nodes)
 add_test(NAME test_animated COMMAND test_animated)

@@ -1,7 +1,8 @@
 #define _POSIX_C_SOURCE 200809L /* mkdtemp */
 /* Snapshots of every corpus world that parses, at t = 0 and t = 1 (issue
  * 4, test e): no crash, both images and both log lines written, and
- * the last frame the same with forward and with deferred lighting. It runs
+ * the last frame the same with forward lighting and with deferred lighting
+ * and CPU culling. It runs
  * in one process through the code `vrml snap` uses (snapshot_take), so
  * 350 worlds do not pay 350 process starts. */
 #include "test_util.h"
@@ -69,8 +70,9 @@ static void test_every_corpus_world_snaps(void **state)
             ok = ok && access(png, R_OK) == 0;
             unlink(png);
         }
-        /* forward and deferred lighting of the last frame: the same
-         * pixels (renderer.h), give or take a rounding */
+        /* the last frame forward without culling, then deferred with every
+         * mesh culled: the same pixels (renderer.h), give or take a
+         * rounding */
         if (ok) {
             Bound bound = { world_bound(w, BIND_VIEWPOINT), world_bound(w, BIND_NAVIGATION),
                             world_bound(w, BIND_BACKGROUND), world_bound(w, BIND_FOG) };
@@ -79,6 +81,7 @@ static void test_every_corpus_world_snaps(void **state)
             for (int k = 0; k < 2 && ok; k++) {
                 ok = frame_collect(s, &bound, &f);
                 renderer_set_lighting(r, k ? RENDER_LIGHTING_DEFERRED : RENDER_LIGHTING_FORWARD);
+                renderer_set_culling(r, k ? RENDER_CULLING_ALL : RENDER_CULLING_OFF);
                 ok = ok && renderer_draw(r, &f, W, H, err, sizeof err);
                 glFinish();
                 memcpy(images[k], offscreen_pixels(ctx), sizeof images[k]);
@@ -91,8 +94,8 @@ static void test_every_corpus_world_snaps(void **state)
                 differ += dd > 1;
             }
             if (worst > 1) {
-                fprintf(stderr, "%s: deferred lighting differs from forward: worst %d/255, %d channels\n", path,
-                        worst, differ);
+                fprintf(stderr, "%s: deferred and culled differs from forward: worst %d/255, %d channels\n",
+                        path, worst, differ);
                 mismatched++;
             }
         }
@@ -118,7 +121,7 @@ static void test_every_corpus_world_snaps(void **state)
     diag_free(&d);
     registry_free(&reg);
     offscreen_free(ctx);
-    printf("corpus snap: %d worlds, %d failed, %d differ between forward and deferred lighting\n", worlds, failed,
+    printf("corpus snap: %d worlds, %d failed, %d differ between forward and deferred + culled\n", worlds, failed,
            mismatched);
     assert_true(worlds > 300);
     assert_int_equal(failed, 0);

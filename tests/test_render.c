@@ -429,6 +429,68 @@ static void test_deferred_equals_forward(void **state)
     assert_true(lit > W * H / 10);
 }
 
+/* CPU culling (cull.h) drops only triangles that make no fragment: the
+ * same pixels with it and without it, on sub-pixel triangles (a 300 x 200
+ * quad grid 0.6 pixels a quad, waved so some face away), solid, mirrored
+ * and two-sided shapes, and a floor that runs behind the eye (clipped by
+ * GL). */
+static void test_culling_keeps_pixels(void **state)
+{
+    Gpu *g = *state;
+    size_t cap = 4u << 20, len = 0;
+    char *text = malloc(cap);
+    assert_non_null(text);
+    len += (size_t)snprintf(text + len, cap - len,
+                            "#VRML V2.0 utf8\nViewpoint { position 0 0 5 }\n"
+                            "PointLight { location 1 2 3 }\n"
+                            "Shape { appearance Appearance { material Material { diffuseColor 0.8 0.5 0.3 } }\n"
+                            "  geometry IndexedFaceSet { coord Coordinate { point [\n");
+    const int nx = 300, ny = 200;
+    for (int j = 0; j <= ny; j++)
+        for (int i = 0; i <= nx; i++)
+            len += (size_t)snprintf(text + len, cap - len, "%.4f %.4f %.4f,\n", i * 6.0 / nx - 3.0, j * 4.0 / ny - 2.0,
+                                    0.15 * sin(i * 0.37) * cos(j * 0.23));
+    len += (size_t)snprintf(text + len, cap - len, "] } coordIndex [\n");
+    for (int j = 0; j < ny; j++)
+        for (int i = 0; i < nx; i++) {
+            int a = j * (nx + 1) + i;
+            len += (size_t)snprintf(text + len, cap - len, "%d %d %d -1 %d %d %d -1\n", a, a + 1, a + nx + 2, a,
+                                    a + nx + 2, a + nx + 1);
+        }
+    snprintf(text + len, cap - len,
+             "] } }\n"
+             "Transform { translation 1.5 1 1 rotation 1 1 0 0.7 children Shape {\n"
+             "  appearance Appearance { material Material { diffuseColor 0.2 0.7 0.3 } } geometry Box { } } }\n"
+             "Transform { translation -1.5 -0.5 1 scale -1 1 1 children Shape {\n"
+             "  appearance Appearance { material Material { diffuseColor 0.3 0.3 0.9 } } geometry Cone { } } }\n"
+             "Transform { translation 0 -0.5 2 children Shape {\n"
+             "  appearance Appearance { material Material { diffuseColor 0.9 0.9 0.2 } }\n"
+             "  geometry IndexedFaceSet { solid FALSE coord Coordinate { point [ 0 0 0, 1 0 0, 0 1 -1 ] }\n"
+             "    coordIndex [ 0 2 1 ] } } }\n"
+             "Shape { appearance Appearance { material Material { diffuseColor 0.5 0.5 0.5 } }\n"
+             "  geometry IndexedFaceSet { coord Coordinate { point [ -5 -1.5 10, 5 -1.5 10, 5 -1.5 -10, -5 -1.5 -10 ] }\n"
+             "    coordIndex [ 0 1 2 3 ] } }\n");
+    Parsed p;
+    parsed_text(&p, text);
+    free(text);
+    assert_non_null(p.scene);
+    static unsigned char all[W * H * 4], none[W * H * 4];
+    renderer_set_culling(g->r, RENDER_CULLING_ALL);
+    render_into(g, p.scene, g->lighting, all);
+    renderer_set_culling(g->r, RENDER_CULLING_OFF);
+    render_into(g, p.scene, g->lighting, none);
+    renderer_set_culling(g->r, RENDER_CULLING_AUTO);
+    int differ = 0, lit = 0;
+    for (size_t k = 0; k < sizeof all; k++) {
+        differ += all[k] != none[k];
+        lit += k % 4 == 0 && none[k] > 20;
+    }
+    printf("  culled against not culled: %d channels differ, %d lit pixels\n", differ, lit);
+    parsed_free(&p);
+    assert_int_equal(differ, 0);
+    assert_true(lit > W * H / 2);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -444,6 +506,7 @@ int main(void)
         cmocka_unit_test(test_batched_shapes),
         cmocka_unit_test(test_shininess_zero),
         cmocka_unit_test(test_deferred_equals_forward),
+        cmocka_unit_test(test_culling_keeps_pixels),
     };
     return run_both_ways(tests);
 }

@@ -5,6 +5,7 @@
 #include "../nodes/mesh.h"
 #include "../core/resource.h"
 #include "batch.h"
+#include "cull.h"
 #include "framebuffers.h"
 #include "image_io.h"
 #include "../core/name_map.h"
@@ -17,6 +18,15 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* The culled index buffer of a mesh or batch (cull.h), kept while the
+ * view is the same. */
+typedef struct {
+    GLuint ebo;
+    GLsizei count;
+    uint64_t signature;
+    bool valid;
+} Culled;
+
 /* A mesh on the GPU, for one geometry node. */
 typedef struct {
     const Node *geometry;
@@ -27,9 +37,10 @@ typedef struct {
     MeshPrimitive primitive;
     bool solid, has_colors, has_normals;
     float bbox_min[3], bbox_max[3];
-    float *cpu_positions, *cpu_normals; /* small meshes keep a CPU copy */
-    uint32_t *cpu_indices;              /* for batching (batch.h) */
-    uint32_t cpu_vertices;
+    float *cpu_positions, *cpu_normals; /* triangle meshes keep a CPU copy */
+    uint32_t *cpu_indices;              /* for culling (normals: small ones, */
+    uint32_t cpu_vertices;              /* for batching, batch.h) */
+    Culled culled;
 } GpuMesh;
 
 typedef struct {
@@ -37,6 +48,9 @@ typedef struct {
     bool used;
     GLuint vao, buffers[2];
     GLsizei index_count;
+    float *positions; /* world space, and the indices: for culling */
+    uint32_t *indices, vertex_count;
+    Culled culled;
 } GpuBatch;
 
 typedef struct {
@@ -63,6 +77,7 @@ struct Renderer {
     Program light_pass[3];           /* deferred, by fog kind */
     Program background;
     RenderLighting lighting;
+    RenderCulling culling;
     Framebuffers framebuffers;
     unsigned frame;
     Fog fog;                         /* this frame's */
@@ -156,6 +171,7 @@ static void drop_mesh(GpuMesh *m)
 {
     glDeleteVertexArrays(1, &m->vao);
     glDeleteBuffers(5, m->buffers);
+    glDeleteBuffers(1, &m->culled.ebo);
     free(m->cpu_positions);
     free(m->cpu_normals);
     free(m->cpu_indices);
@@ -165,6 +181,9 @@ static void drop_batch(GpuBatch *b)
 {
     glDeleteVertexArrays(1, &b->vao);
     glDeleteBuffers(2, b->buffers);
+    glDeleteBuffers(1, &b->culled.ebo);
+    free(b->positions);
+    free(b->indices);
 }
 
 void renderer_free(Renderer *r)
@@ -340,15 +359,16 @@ static GpuMesh *mesh_for(Renderer *r, const Node *g)
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(m.index_count * sizeof(uint32_t)), m.indices,
                  GL_STATIC_DRAW);
     glBindVertexArray(0);
-    if (m.primitive == MESH_TRIANGLES && !m.colors && m.vertex_count <= BATCH_MAX_MESH_VERTICES) {
+    if (m.primitive == MESH_TRIANGLES) {
+        bool batchable = !m.colors && m.vertex_count <= BATCH_MAX_MESH_VERTICES;
         size_t pv = (size_t)m.vertex_count * 3 * sizeof(float);
         slot->cpu_positions = malloc(pv ? pv : 1);
-        slot->cpu_normals = m.normals ? malloc(pv ? pv : 1) : NULL;
+        slot->cpu_normals = m.normals && batchable ? malloc(pv ? pv : 1) : NULL;
         slot->cpu_indices = malloc(m.index_count ? m.index_count * sizeof(uint32_t) : 1);
-        if (slot->cpu_positions && slot->cpu_indices && (!m.normals || slot->cpu_normals)) {
+        if (slot->cpu_positions && slot->cpu_indices && (!m.normals || !batchable || slot->cpu_normals)) {
             if (pv) {
                 memcpy(slot->cpu_positions, m.positions, pv);
-                if (m.normals)
+                if (slot->cpu_normals)
                     memcpy(slot->cpu_normals, m.normals, pv);
             }
             if (m.index_count)
@@ -828,7 +848,8 @@ static bool batchable(const Draw *d)
 {
     const GpuMesh *m = d->mesh;
     const Node *app = d->item->appearance;
-    if (d->transparent || !m->cpu_positions || m->has_colors || m->primitive != MESH_TRIANGLES || !app ||
+    if (d->transparent || !m->cpu_positions || m->cpu_vertices > BATCH_MAX_MESH_VERTICES || m->has_colors ||
+        m->primitive != MESH_TRIANGLES || !app ||
         !typed_node(app, WF_material, STANDARD_Material))
         return false;
     return !node_known(app, WF_texture)->u.node;
@@ -918,6 +939,15 @@ static GpuBatch *batch_for(Renderer *r, const Draw *draws, size_t n)
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(data.index_count * sizeof(uint32_t)), data.indices,
                  GL_STATIC_DRAW);
     glBindVertexArray(0);
+    /* the positions and indices stay for culling (none: it draws all) */
+    b->positions = malloc((data.vertex_count ? data.vertex_count : 1) * 3 * sizeof(float));
+    if (b->positions) {
+        for (uint32_t v = 0; v < data.vertex_count; v++)
+            memcpy(b->positions + 3 * (size_t)v, data.vertices + (size_t)v * BATCH_FLOATS, 3 * sizeof(float));
+        b->indices = data.indices;
+        b->vertex_count = data.vertex_count;
+        data.indices = NULL;
+    }
     batch_data_free(&data);
     return b;
 }
@@ -962,9 +992,45 @@ static int assign_light_sets(const Frame *f, const Draw *draws, Drawable *drs, s
     return nsets;
 }
 
+/* The index buffer a triangle mesh or batch is drawn with, and its count:
+ * the culled one when culling applies (cull.h), made again when the view
+ * changed; the whole one otherwise or when memory runs out. */
+static void pick_indices(const Renderer *r, Culled *c, const CullView *view, const float *positions,
+                         uint32_t vertex_count, const uint32_t *indices, GLsizei count, GLuint *ebo, GLsizei *n)
+{
+    bool cull = positions && indices &&
+                (r->culling == RENDER_CULLING_ALL ||
+                 (r->culling == RENDER_CULLING_AUTO && count / 3 >= RENDER_CULLING_MIN_TRIANGLES));
+    uint64_t sig = cull ? cull_view_signature(view) : 0;
+    if (cull && !(c->valid && c->signature == sig)) {
+        c->valid = false;
+        uint32_t *kept = malloc((count ? (size_t)count : 1) * sizeof *kept);
+        size_t nk = kept ? cull_triangles(view, positions, vertex_count, indices, (size_t)count, kept) : SIZE_MAX;
+        if (nk != SIZE_MAX) {
+            if (!c->ebo)
+                glGenBuffers(1, &c->ebo);
+            /* not through GL_ELEMENT_ARRAY_BUFFER: that is the VAO's */
+            glBindBuffer(GL_COPY_WRITE_BUFFER, c->ebo);
+            glBufferData(GL_COPY_WRITE_BUFFER, (GLsizeiptr)(nk ? nk : 1) * (GLsizeiptr)sizeof *kept, kept,
+                         GL_STREAM_DRAW);
+            glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
+            c->count = (GLsizei)nk;
+            c->signature = sig;
+            c->valid = true;
+        }
+        free(kept);
+    }
+    if (cull && c->valid) {
+        *ebo = c->ebo;
+        *n = c->count;
+    } else {
+        *n = count;
+    }
+}
+
 /* Draws one Drawable, forward or into the G-buffer. */
 static bool draw_drawable(Renderer *r, const Frame *f, const Draw *draws, const Drawable *dr, const float vp[16],
-                          char *err, size_t errn)
+                          const Mat4 *view_projection, int width, int height, char *err, size_t errn)
 {
     const DrawItem *d = draws[dr->first].item;
     const GpuMesh *m = draws[dr->first].mesh;
@@ -1007,16 +1073,32 @@ static bool draw_drawable(Renderer *r, const Frame *f, const Draw *draws, const 
         glDisable(GL_CULL_FACE);
     }
     glUniform1i(loc(p, "u_two_sided"), !m->solid);
+    CullView view = { *view_projection, width, height, m->solid && m->primitive == MESH_TRIANGLES, mirrored };
     if (dr->batch) {
-        glBindVertexArray(dr->batch->vao);
-        glDrawElements(GL_TRIANGLES, dr->batch->index_count, GL_UNSIGNED_INT, NULL);
+        GpuBatch *b = dr->batch;
+        GLuint ebo = b->buffers[1];
+        GLsizei count;
+        pick_indices(r, &b->culled, &view, b->positions, b->vertex_count, b->indices, b->index_count, &ebo, &count);
+        glBindVertexArray(b->vao);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo);
+        if (count)
+            glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, NULL);
         return true;
     }
+    GLuint ebo = m->buffers[4];
+    GLsizei count = m->index_count;
+    if (m->primitive == MESH_TRIANGLES) {
+        mat4_mul(view_projection, &d->model, &view.mvp);
+        pick_indices(r, &draws[dr->first].mesh->culled, &view, m->cpu_positions, m->cpu_vertices, m->cpu_indices,
+                     m->index_count, &ebo, &count);
+    }
     glBindVertexArray(m->vao);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo);
     if (!m->has_normals)
         glVertexAttrib3f(1, 0, 0, 1);
     GLenum prim = m->primitive == MESH_TRIANGLES ? GL_TRIANGLES : m->primitive == MESH_LINES ? GL_LINES : GL_POINTS;
-    glDrawElements(prim, m->index_count, GL_UNSIGNED_INT, NULL);
+    if (count)
+        glDrawElements(prim, count, GL_UNSIGNED_INT, NULL);
     return true;
 }
 
@@ -1055,6 +1137,7 @@ static bool light_pass(Renderer *r, const Frame *f, const DrawItem *const *sets,
 }
 
 void renderer_set_lighting(Renderer *r, RenderLighting how) { r->lighting = how; }
+void renderer_set_culling(Renderer *r, RenderCulling how) { r->culling = how; }
 
 bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err, size_t errn)
 {
@@ -1174,7 +1257,7 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
                 glColorMaski(b, on, on, on, on);
             }
             glStencilFunc(GL_ALWAYS, drs[k].light_set, 0xFF);
-            ok = draw_drawable(r, f, draws, &drs[k], vp16, err, errn);
+            ok = draw_drawable(r, f, draws, &drs[k], vp16, &vp, width, height, err, errn);
         }
         for (GLuint b = 0; b <= GBUFFER_TARGETS; b++)
             glColorMaski(b, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -1184,7 +1267,7 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
         glEnable(GL_DEPTH_TEST);
     }
     for (; k < nd && ok; k++)
-        ok = draw_drawable(r, f, draws, &drs[k], vp16, err, errn);
+        ok = draw_drawable(r, f, draws, &drs[k], vp16, &vp, width, height, err, errn);
     if (own) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, fb->colour_fbo);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);

@@ -23,6 +23,13 @@ typedef enum { RENDER_LIGHTING_AUTO, RENDER_LIGHTING_FORWARD, RENDER_LIGHTING_DE
 #define DEFERRED_TRIANGLES_PER_PIXEL 0.25
 void renderer_set_lighting(Renderer *r, RenderLighting how);
 
+/* Which triangle meshes and batches are culled on the CPU (cull.h): AUTO
+ * those of RENDER_CULLING_MIN_TRIANGLES or more; the others for tests and
+ * benchmarks. The pixels are the same either way. */
+typedef enum { RENDER_CULLING_AUTO, RENDER_CULLING_OFF, RENDER_CULLING_ALL } RenderCulling;
+#define RENDER_CULLING_MIN_TRIANGLES 4096
+void renderer_set_culling(Renderer *r, RenderCulling how);
+
 /* Draws the frame into the current framebuffer of width x height. */
 bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err, size_t errn);
 
