@@ -9,9 +9,9 @@
  * generated IndexedFaceSet of 1,000,000 triangles lit by 8 PointLights;
  * (iii) 10,000 generated Shapes (boxes on a grid). After one warm-up
  * frame (which builds the meshes) it prints the median time of a frame
- * (frame_collect + draw + glFinish) and of a full snapshot, with forward
- * and with deferred lighting (renderer.h; `snap` picks by triangles a
- * pixel). */
+ * (frame_collect + draw + glFinish) and of a full snapshot, with the
+ * lighting `snap` picks (auto: by triangles a pixel), forward and
+ * deferred (renderer.h). */
 #include "../src/core/parser.h"
 #include "../src/events/world.h"
 #include "../src/nodes/catalog.h"
@@ -177,7 +177,7 @@ int main(int argc, char **argv)
                                           "(iii) 10,000 Shapes" };
     for (int k = 0; k < 3; k++)
         if (!only || strchr(only, '1' + k))
-            for (int how = RENDER_LIGHTING_FORWARD; how <= RENDER_LIGHTING_DEFERRED; how++)
+            for (int how = RENDER_LIGHTING_AUTO; how <= RENDER_LIGHTING_DEFERRED; how++)
                 run(&reg, names[k], texts[k], lens[k], frames, ctx, dir, (RenderLighting)how);
     free(texts[1]);
     free(texts[2]);
