@@ -12,7 +12,8 @@
 static CullView identity_view(bool cull_back, bool front_cw)
 {
     CullView v;
-    mat4_identity(&v.mvp);
+    mat4_identity(&v.model);
+    mat4_identity(&v.view_projection);
     v.width = v.height = N;
     v.cull_back = cull_back;
     v.front_cw = front_cw;
@@ -81,12 +82,27 @@ static void test_pixel_centres(void **state)
     assert_true(kept(&v, astride));
 }
 
+/* A large translation that the view cancels: in float the shader's
+ * world coordinates near 1e6 are good to 1/16 only, so a triangle that
+ * misses a centre by 0.14 px can no longer be told from one that holds
+ * it, and is kept. */
+static void test_float_error(void **state)
+{
+    (void)state;
+    CullView v = identity_view(false, false);
+    const double box_only[3][2] = { { 2.0, 2.0 }, { 2.8, 2.0 }, { 2.0, 2.8 } };
+    assert_false(kept(&v, box_only));
+    mat4_translate(&v.model, 1e6, 0, 0);
+    mat4_translate(&v.view_projection, -1e6, 0, 0);
+    assert_true(kept(&v, box_only));
+}
+
 /* A perspective view from the origin down -Z, near 1, far 100. */
 static void test_clipping(void **state)
 {
     (void)state;
     CullView v = identity_view(false, false);
-    mat4_perspective(&v.mvp, 1.0, 1.0, 1.0, 100.0);
+    mat4_perspective(&v.view_projection, 1.0, 1.0, 1.0, 100.0);
     const uint32_t idx[3] = { 0, 1, 2 };
     uint32_t out[3];
     const float in_view[9] = { -1, -1, -5, 1, -1, -5, 0, 1, -5 };
@@ -132,7 +148,10 @@ static void test_signature(void **state)
     b.front_cw = true;
     assert_true(cull_view_signature(&a) != cull_view_signature(&b));
     b = a;
-    b.mvp.m[12] = 1e-9;
+    b.view_projection.m[12] = 1e-9;
+    assert_true(cull_view_signature(&a) != cull_view_signature(&b));
+    b = a;
+    b.model.m[12] = 1e-9;
     assert_true(cull_view_signature(&a) != cull_view_signature(&b));
 }
 
@@ -140,7 +159,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_facing),     cmocka_unit_test(test_pixel_centres), cmocka_unit_test(test_clipping),
-        cmocka_unit_test(test_order),      cmocka_unit_test(test_signature),
+        cmocka_unit_test(test_order),      cmocka_unit_test(test_signature),     cmocka_unit_test(test_float_error),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -66,11 +66,15 @@ static void compare(Gpu *g, const char *text, const Surface *s, const Light *lig
     if (!p.scene)
         diag_print(&p.diags, stderr);
     assert_non_null(p.scene);
+    renderer_reset(g->r); /* a new scene */
     Frame f;
     char err[512];
     assert_true(frame_collect(p.scene, NULL, &f));
     assert_true(renderer_draw(g->r, &f, W, H, err, sizeof err));
     glFinish();
+    /* the group's lighting was the one used */
+    if (n > 0)
+        assert_int_equal(renderer_stats(g->r).light_sets > 0, g->lighting == RENDER_LIGHTING_DEFERRED);
     const unsigned char *px = offscreen_pixels(g->ctx);
     int bad = 0, band = 0;
     double worst = 0.0;
@@ -412,9 +416,13 @@ static void test_deferred_equals_forward(void **state)
                     "Shape { appearance Appearance { material Material { emissiveColor 1 1 0 } }\n"
                     "  geometry IndexedLineSet { coord Coordinate { point [ -3 0 1, 3 0 1 ] } coordIndex [ 0 1 ] } }\n");
     assert_non_null(p.scene);
+    renderer_reset(g->r);
     static unsigned char forward[W * H * 4], deferred[W * H * 4];
     render_into(g, p.scene, RENDER_LIGHTING_FORWARD, forward);
+    assert_int_equal(renderer_stats(g->r).light_sets, 0);
     render_into(g, p.scene, RENDER_LIGHTING_DEFERRED, deferred);
+    /* the Group's DirectionalLight makes a second set */
+    assert_int_equal(renderer_stats(g->r).light_sets, 2);
     renderer_set_lighting(g->r, g->lighting);
     int worst = 0, differ = 0, lit = 0;
     for (size_t k = 0; k < (size_t)W * H * 4; k++) {
@@ -429,22 +437,23 @@ static void test_deferred_equals_forward(void **state)
     assert_true(lit > W * H / 10);
 }
 
-/* CPU culling (cull.h) drops only triangles that make no fragment: the
- * same pixels with it and without it, on sub-pixel triangles (a 300 x 200
- * quad grid 0.6 pixels a quad, waved so some face away), solid, mirrored
- * and two-sided shapes, and a floor that runs behind the eye (clipped by
- * GL). */
-static void test_culling_keeps_pixels(void **state)
+/* The culling test's world: sub-pixel triangles (a 300 x 200 quad grid
+ * 0.6 pixels a quad, waved so some face away), solid, mirrored and
+ * two-sided shapes, and a floor that runs behind the eye, all moved by
+ * `offset` in x with the viewer (a large offset costs the shader's floats
+ * precision). */
+static char *culling_world(double offset)
 {
-    Gpu *g = *state;
     size_t cap = 4u << 20, len = 0;
     char *text = malloc(cap);
     assert_non_null(text);
     len += (size_t)snprintf(text + len, cap - len,
-                            "#VRML V2.0 utf8\nViewpoint { position 0 0 5 }\n"
+                            "#VRML V2.0 utf8\nViewpoint { position %.1f 0 5 }\n"
+                            "Transform { translation %.1f 0 0 children [\n"
                             "PointLight { location 1 2 3 }\n"
                             "Shape { appearance Appearance { material Material { diffuseColor 0.8 0.5 0.3 } }\n"
-                            "  geometry IndexedFaceSet { coord Coordinate { point [\n");
+                            "  geometry IndexedFaceSet { coord Coordinate { point [\n",
+                            offset, offset);
     const int nx = 300, ny = 200;
     for (int j = 0; j <= ny; j++)
         for (int i = 0; i <= nx; i++)
@@ -469,26 +478,97 @@ static void test_culling_keeps_pixels(void **state)
              "    coordIndex [ 0 2 1 ] } } }\n"
              "Shape { appearance Appearance { material Material { diffuseColor 0.5 0.5 0.5 } }\n"
              "  geometry IndexedFaceSet { coord Coordinate { point [ -5 -1.5 10, 5 -1.5 10, 5 -1.5 -10, -5 -1.5 -10 ] }\n"
-             "    coordIndex [ 0 1 2 3 ] } }\n");
+             "    coordIndex [ 0 1 2 3 ] } }\n"
+             "] }\n");
+    return text;
+}
+
+/* CPU culling (cull.h) drops only triangles that make no fragment: the
+ * same pixels with it and without it, near the origin and 100 km away. */
+static void test_culling_keeps_pixels(void **state)
+{
+    Gpu *g = *state;
+    const double offsets[2] = { 0.0, 100000.0 };
+    for (int o = 0; o < 2; o++) {
+        char *text = culling_world(offsets[o]);
+        Parsed p;
+        parsed_text(&p, text);
+        free(text);
+        assert_non_null(p.scene);
+        renderer_reset(g->r);
+        static unsigned char all[W * H * 4], none[W * H * 4];
+        renderer_set_culling(g->r, RENDER_CULLING_ALL);
+        render_into(g, p.scene, g->lighting, all);
+        RenderStats culled = renderer_stats(g->r);
+        renderer_set_culling(g->r, RENDER_CULLING_OFF);
+        render_into(g, p.scene, g->lighting, none);
+        RenderStats whole = renderer_stats(g->r);
+        renderer_set_culling(g->r, RENDER_CULLING_AUTO);
+        int differ = 0, lit = 0;
+        for (size_t k = 0; k < sizeof all; k++) {
+            differ += all[k] != none[k];
+            lit += k % 4 == 0 && none[k] > 20;
+        }
+        printf("  offset %g: culled %zu of %zu triangles, %d channels differ, %d lit pixels\n", offsets[o],
+               culled.triangles_culled, whole.triangles_drawn, differ, lit);
+        parsed_free(&p);
+        assert_int_equal(differ, 0);
+        assert_true(lit > W * H / 2);
+        assert_int_equal(whole.triangles_culled, 0);
+        assert_int_equal(culled.triangles_culled + culled.triangles_drawn, whole.triangles_drawn);
+        if (o == 0)
+            assert_true(culled.triangles_culled > whole.triangles_drawn / 2);
+    }
+}
+
+/* More batches and textures than their arrays first hold, and a
+ * transparent textured shape whose texture is first read late: the draw
+ * calls must not hold pointers into arrays that move (the sanitizer
+ * build catches it). Two unlit boxes part the runs of lit ones, so each
+ * run is a batch of its own. */
+static void test_many_batches_and_textures(void **state)
+{
+    Gpu *g = *state;
+    static char text[64 * 1024];
+    size_t len = (size_t)snprintf(text, sizeof text, "#VRML V2.0 utf8\nViewpoint { position 0 0 30 }\n");
+    for (int k = 0; k < 20; k++)
+        len += (size_t)snprintf(text + len, sizeof text - len,
+                                "Transform { translation %d -6 0 children [\n"
+                                "  Shape { appearance Appearance { material Material { diffuseColor 1 0 0 } } "
+                                "geometry Box { size 0.4 0.4 0.4 } }\n"
+                                "  Transform { translation 0 1 0 children Shape { appearance Appearance { material "
+                                "Material { diffuseColor 0 1 0 } } geometry Box { size 0.4 0.4 0.4 } } }\n"
+                                "  Transform { translation 0 2 0 children Shape { geometry Box { size 0.4 0.4 0.4 } } }\n"
+                                "] }\n",
+                                k - 10);
+    for (int k = 0; k < 20; k++)
+        len += (size_t)snprintf(text + len, sizeof text - len,
+                                "Transform { translation %d 4 0 children Shape { appearance Appearance {\n"
+                                "  material Material { }\n"
+                                "  texture PixelTexture { image 1 1 3 0x%02x8040 } } geometry Box { size 0.8 0.8 0.8 } } }\n",
+                                k - 10, 10 * k);
+    snprintf(text + len, sizeof text - len,
+             "Transform { translation 0 0 5 children Shape { appearance Appearance {\n"
+             "  material Material { transparency 0.5 }\n"
+             "  texture PixelTexture { image 1 1 3 0x0000ff } } geometry Box { size 3 3 0.1 } } }\n");
     Parsed p;
     parsed_text(&p, text);
-    free(text);
     assert_non_null(p.scene);
-    static unsigned char all[W * H * 4], none[W * H * 4];
-    renderer_set_culling(g->r, RENDER_CULLING_ALL);
-    render_into(g, p.scene, g->lighting, all);
-    renderer_set_culling(g->r, RENDER_CULLING_OFF);
-    render_into(g, p.scene, g->lighting, none);
-    renderer_set_culling(g->r, RENDER_CULLING_AUTO);
-    int differ = 0, lit = 0;
-    for (size_t k = 0; k < sizeof all; k++) {
-        differ += all[k] != none[k];
-        lit += k % 4 == 0 && none[k] > 20;
+    renderer_reset(g->r);
+    static unsigned char forward[W * H * 4], deferred[W * H * 4];
+    for (int frame = 0; frame < 2; frame++) {
+        render_into(g, p.scene, RENDER_LIGHTING_FORWARD, forward);
+        render_into(g, p.scene, RENDER_LIGHTING_DEFERRED, deferred);
     }
-    printf("  culled against not culled: %d channels differ, %d lit pixels\n", differ, lit);
+    renderer_set_lighting(g->r, g->lighting);
+    int differ = 0, lit = 0;
+    for (size_t k = 0; k < sizeof forward; k++) {
+        differ += abs(forward[k] - deferred[k]) > 1;
+        lit += k % 4 == 1 && forward[k] > 40;
+    }
     parsed_free(&p);
     assert_int_equal(differ, 0);
-    assert_true(lit > W * H / 2);
+    assert_true(lit > 100);
 }
 
 int main(void)
@@ -507,6 +587,7 @@ int main(void)
         cmocka_unit_test(test_shininess_zero),
         cmocka_unit_test(test_deferred_equals_forward),
         cmocka_unit_test(test_culling_keeps_pixels),
+        cmocka_unit_test(test_many_batches_and_textures),
     };
     return run_both_ways(tests);
 }

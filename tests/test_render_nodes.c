@@ -29,6 +29,7 @@ static void pixel(Gpu *g, const char *text, int x, int y, unsigned char rgb[3])
     if (!p.scene)
         diag_print(&p.diags, stderr);
     assert_non_null(p.scene);
+    renderer_reset(g->r); /* a new scene */
     Frame f;
     char err[256];
     assert_true(frame_collect(p.scene, NULL, &f));
@@ -121,6 +122,17 @@ static void test_background_sky(void **state)
                  "#VRML V2.0 utf8\nViewpoint { position 0 0 3 }\n"
                  "Background { skyColor [ 0 0 1 ] groundColor [ 0 1 0, 1 0 0 ] groundAngle [ 1.6 ] }\n",
                  W / 2, 0, 0, 0, 255);
+}
+
+/* A solid shape under a mirroring transform is drawn with glFrontFace
+ * GL_CW; the next frame's Background must not be culled by it. */
+static void test_background_after_mirrored_shape(void **state)
+{
+    const char *text = "#VRML V2.0 utf8\nViewpoint { position 0 0 5 }\nBackground { skyColor [ 1 0 0 ] }\n"
+                       "Transform { scale -1 1 1 children Shape { appearance Appearance { material Material { } } "
+                       "geometry Box { } } }\n";
+    expect_pixel(*state, text, 1, 1, 255, 0, 0);
+    expect_pixel(*state, text, 1, 1, 255, 0, 0);
 }
 
 /* No Background: black; and the headlight lights a Material with no
@@ -263,6 +275,7 @@ static void test_image_texture(void **state)
     assert_true(catalog_register(&p.reg, &p.diags));
     p.scene = vrml_parse_file(&p.reg, world, &p.diags);
     assert_non_null(p.scene);
+    renderer_reset(g->r);
     Frame fr;
     assert_true(frame_collect(p.scene, NULL, &fr));
     assert_true(renderer_draw(g->r, &fr, W, H, err, sizeof err));
@@ -299,6 +312,7 @@ int main(void)
         cmocka_unit_test(test_lod_in_local_coordinates),
         cmocka_unit_test(test_cycle_in_graph),
         cmocka_unit_test(test_image_texture),
+        cmocka_unit_test(test_background_after_mirrored_shape),
     };
     return run_both_ways(tests);
 }

@@ -518,6 +518,7 @@ static const NodeType *script_type(Parser *P, const NodeType *base, int line, in
     }
     t->is_script = true;
     t->behaviour = base->behaviour;
+    t->standard = base->standard; /* a Script with its own fields */
     for (int k = 0; k < base->field_count; k++) {
         Value v;
         const FieldDef *f = &base->fields[k];

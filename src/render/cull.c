@@ -13,7 +13,7 @@
 
 /* The shader computes in float, in two products (model, then view and
  * projection): an error bound, generously, per unit of the sum of the
- * terms' magnitudes. */
+ * terms' magnitudes through both. */
 #define FLOAT_ERROR 1e-5
 /* llvmpipe snaps window coordinates to 1/256 of a pixel; four times
  * that, in pixels, widens bounding boxes and, per unit of perimeter, the
@@ -28,11 +28,16 @@ typedef struct {
 
 static void project(const CullView *v, const float *p, Projected *out)
 {
-    const double *m = v->mvp.m;
-    double c[4], size[4];
+    const double *m = v->model.m, *vp = v->view_projection.m;
+    double world[3], world_size[3], c[4], size[4];
+    for (int r = 0; r < 3; r++) {
+        world[r] = m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r];
+        world_size[r] = fabs(m[r] * p[0]) + fabs(m[4 + r] * p[1]) + fabs(m[8 + r] * p[2]) + fabs(m[12 + r]);
+    }
     for (int r = 0; r < 4; r++) {
-        c[r] = m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r];
-        size[r] = fabs(m[r] * p[0]) + fabs(m[4 + r] * p[1]) + fabs(m[8 + r] * p[2]) + fabs(m[12 + r]);
+        c[r] = vp[r] * world[0] + vp[4 + r] * world[1] + vp[8 + r] * world[2] + vp[12 + r];
+        size[r] = fabs(vp[r]) * world_size[0] + fabs(vp[4 + r]) * world_size[1] + fabs(vp[8 + r]) * world_size[2] +
+                  fabs(vp[12 + r]);
     }
     double w = c[3];
     unsigned code = 0;
@@ -113,10 +118,12 @@ static bool may_draw(const CullView *v, const Projected *a, const Projected *b, 
 
 uint64_t cull_view_signature(const CullView *v)
 {
-    unsigned char bytes[sizeof v->mvp.m + 2 * sizeof(int) + 2];
-    memcpy(bytes, v->mvp.m, sizeof v->mvp.m);
-    memcpy(bytes + sizeof v->mvp.m, &v->width, sizeof(int));
-    memcpy(bytes + sizeof v->mvp.m + sizeof(int), &v->height, sizeof(int));
+    enum { M = sizeof v->model.m };
+    unsigned char bytes[2 * M + 2 * sizeof(int) + 2];
+    memcpy(bytes, v->model.m, M);
+    memcpy(bytes + M, v->view_projection.m, M);
+    memcpy(bytes + 2 * M, &v->width, sizeof(int));
+    memcpy(bytes + 2 * M + sizeof(int), &v->height, sizeof(int));
     bytes[sizeof bytes - 2] = v->cull_back;
     bytes[sizeof bytes - 1] = v->front_cw;
     uint64_t h = 1469598103934665603ull;

@@ -18,8 +18,12 @@
 #include <stddef.h>
 #include <stdint.h>
 
+/* The transforms as the shader applies them (model, then view and
+ * projection, each a float product), so that their rounding is bounded
+ * as it happens: a large translation the view cancels costs precision. */
 typedef struct {
-    Mat4 mvp;          /* object to clip coordinates */
+    Mat4 model;           /* object to world */
+    Mat4 view_projection; /* world to clip coordinates */
     int width, height; /* the viewport, from (0, 0) */
     bool cull_back;    /* glEnable(GL_CULL_FACE), glCullFace(GL_BACK) */
     bool front_cw;     /* glFrontFace(GL_CW) */

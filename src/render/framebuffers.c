@@ -20,7 +20,18 @@ void framebuffers_release(Framebuffers *fb)
         glDeleteFramebuffers(1, &fb->colour_fbo);
     GLuint rb[2] = { fb->colour, fb->depth_stencil };
     glDeleteRenderbuffers(2, rb);
+    int fw = fb->failed_width, fh = fb->failed_height;
     memset(fb, 0, sizeof *fb);
+    fb->failed_width = fw;
+    fb->failed_height = fh;
+}
+
+/* A failed allocation leaves GL_OUT_OF_MEMORY behind, which would fail
+ * the frame that goes on without these buffers. */
+static void take_errors(void)
+{
+    for (int k = 0; k < 16 && glGetError() != GL_NO_ERROR; k++) {
+    }
 }
 
 static GLuint renderbuffer(GLenum format, int width, int height)
@@ -37,6 +48,8 @@ bool framebuffers_size(Framebuffers *fb, int width, int height)
 {
     if (fb->colour_fbo && fb->width == width && fb->height == height)
         return true;
+    if (fb->failed_width == width && fb->failed_height == height)
+        return false;
     framebuffers_release(fb);
     fb->width = width;
     fb->height = height;
@@ -48,8 +61,12 @@ bool framebuffers_size(Framebuffers *fb, int width, int height)
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, fb->depth_stencil);
     bool ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    if (!ok)
+    if (!ok) {
         framebuffers_release(fb);
+        take_errors();
+        fb->failed_width = width;
+        fb->failed_height = height;
+    }
     return ok;
 }
 
@@ -57,6 +74,8 @@ bool framebuffers_gbuffer(Framebuffers *fb)
 {
     if (fb->gbuffer_fbo)
         return true;
+    if (fb->gbuffer_failed)
+        return false;
     glGenTextures(GBUFFER_TARGETS, fb->targets);
     glGenFramebuffers(1, &fb->gbuffer_fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, fb->gbuffer_fbo);
@@ -75,7 +94,10 @@ bool framebuffers_gbuffer(Framebuffers *fb)
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, fb->depth_stencil);
     bool ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    if (!ok)
+    if (!ok) {
         release_gbuffer(fb);
+        take_errors();
+        fb->gbuffer_failed = true;
+    }
     return ok;
 }

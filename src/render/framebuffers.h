@@ -31,12 +31,16 @@ typedef struct {
     GLuint colour_fbo;
     GLuint gbuffer_fbo;           /* 0 until a frame defers */
     GLuint targets[GBUFFER_TARGETS];
+    bool gbuffer_failed;          /* at this size: not tried again */
+    int failed_width, failed_height; /* the size colour_fbo could not have */
 } Framebuffers;
 
 /* Makes colour_fbo width x height (keeping it when it is, dropping the
- * G-buffer when not); false when GL cannot, with nothing allocated. */
+ * G-buffer when not); false when GL cannot, with nothing allocated and
+ * GL's error taken, and at once for a size that failed before. */
 bool framebuffers_size(Framebuffers *fb, int width, int height);
-/* Adds the G-buffer at the current size; false when GL cannot. */
+/* Adds the G-buffer at the current size; false when GL cannot (the same
+ * way). */
 bool framebuffers_gbuffer(Framebuffers *fb);
 void framebuffers_release(Framebuffers *fb);
 

@@ -18,14 +18,25 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* The culled index buffer of a mesh or batch (cull.h), kept while the
- * view is the same. */
+/* The culled index buffers of a mesh or batch (cull.h), one for each of
+ * the last few views (a mesh USEd under several transforms has one each),
+ * kept while the view is the same. */
+#define CULLED_VIEWS 4
 typedef struct {
-    GLuint ebo;
-    GLsizei count;
-    uint64_t signature;
-    bool valid;
+    struct {
+        GLuint ebo;
+        GLsizei count;
+        uint64_t signature;
+        bool valid;
+    } views[CULLED_VIEWS];
+    unsigned next; /* the one to make next */
 } Culled;
+
+static void drop_culled(Culled *c)
+{
+    for (int k = 0; k < CULLED_VIEWS; k++)
+        glDeleteBuffers(1, &c->views[k].ebo);
+}
 
 /* A mesh on the GPU, for one geometry node. */
 typedef struct {
@@ -78,6 +89,7 @@ struct Renderer {
     Program background;
     RenderLighting lighting;
     RenderCulling culling;
+    RenderStats stats; /* of the last frame */
     Framebuffers framebuffers;
     unsigned frame;
     Fog fog;                         /* this frame's */
@@ -171,7 +183,7 @@ static void drop_mesh(GpuMesh *m)
 {
     glDeleteVertexArrays(1, &m->vao);
     glDeleteBuffers(5, m->buffers);
-    glDeleteBuffers(1, &m->culled.ebo);
+    drop_culled(&m->culled);
     free(m->cpu_positions);
     free(m->cpu_normals);
     free(m->cpu_indices);
@@ -181,21 +193,29 @@ static void drop_batch(GpuBatch *b)
 {
     glDeleteVertexArrays(1, &b->vao);
     glDeleteBuffers(2, b->buffers);
-    glDeleteBuffers(1, &b->culled.ebo);
+    drop_culled(&b->culled);
     free(b->positions);
     free(b->indices);
 }
 
-void renderer_free(Renderer *r)
+void renderer_reset(Renderer *r)
 {
-    if (!r)
-        return;
     for (size_t k = 0; k < r->nmeshes; k++)
         drop_mesh(&r->meshes[k]);
     for (size_t k = 0; k < r->ntextures; k++)
         glDeleteTextures(1, &r->textures[k].id);
     for (size_t k = 0; k < r->nbatches; k++)
         drop_batch(&r->batches[k]);
+    r->nmeshes = r->ntextures = r->nbatches = 0;
+    if (r->index_cap)
+        memset(r->index_keys, 0, r->index_cap * sizeof *r->index_keys);
+}
+
+void renderer_free(Renderer *r)
+{
+    if (!r)
+        return;
+    renderer_reset(r);
     free(r->batches);
     free(r->meshes);
     free(r->textures);
@@ -725,11 +745,9 @@ static bool blends(Renderer *r, const DrawItem *d, const char *base)
     if (!d->appearance)
         return false;
     const Node *mat = typed_node(d->appearance, WF_material, STANDARD_Material);
-    if (mat && node_known(mat, WF_transparency)->u.f > 0.0f)
-        return true;
     const Node *tex = field_node(d->appearance, WF_texture);
     const GpuTexture *gt = tex ? texture_for(r, tex, base) : NULL;
-    return gt && (gt->components == 2 || gt->components == 4);
+    return (mat && node_known(mat, WF_transparency)->u.f > 0.0f) || (gt && (gt->components == 2 || gt->components == 4));
 }
 
 /* The variant a shape is drawn with (shaders.h), and its texture. */
@@ -818,6 +836,7 @@ static void draw_background(Renderer *r, const Frame *f, const Mat4 *projection)
     glUniformMatrix4fv(loc(p, "u_inverse_rotation"), 1, GL_FALSE, m);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE); /* a mirrored shape of the last frame left GL_CW */
     glBindVertexArray(r->empty_vao);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glEnable(GL_DEPTH_TEST);
@@ -952,12 +971,14 @@ static GpuBatch *batch_for(Renderer *r, const Draw *draws, size_t n)
     return b;
 }
 
-/* One draw call: a shape, or a batch of draws[first .. first + count). */
+/* One draw call: a shape, or a batch of draws[first .. first + count).
+ * Batches and textures by index: their arrays may move while a frame's
+ * draw calls are made. */
+#define NO_INDEX SIZE_MAX
 typedef struct {
     size_t first, count;
-    GpuBatch *batch;
-    GpuTexture *texture;
-    unsigned key;      /* its forward variant (shaders.h) */
+    size_t batch, texture; /* in r->batches, r->textures, or NO_INDEX */
+    unsigned key;          /* its forward variant (shaders.h) */
     bool transparent;
     int light_set;     /* 1 ..: drawn into the G-buffer; 0: forward */
 } Drawable;
@@ -995,36 +1016,42 @@ static int assign_light_sets(const Frame *f, const Draw *draws, Drawable *drs, s
 /* The index buffer a triangle mesh or batch is drawn with, and its count:
  * the culled one when culling applies (cull.h), made again when the view
  * changed; the whole one otherwise or when memory runs out. */
-static void pick_indices(const Renderer *r, Culled *c, const CullView *view, const float *positions,
+static void pick_indices(Renderer *r, Culled *c, const CullView *view, const float *positions,
                          uint32_t vertex_count, const uint32_t *indices, GLsizei count, GLuint *ebo, GLsizei *n)
 {
+    *n = count;
     bool cull = positions && indices &&
                 (r->culling == RENDER_CULLING_ALL ||
                  (r->culling == RENDER_CULLING_AUTO && count / 3 >= RENDER_CULLING_MIN_TRIANGLES));
-    uint64_t sig = cull ? cull_view_signature(view) : 0;
-    if (cull && !(c->valid && c->signature == sig)) {
-        c->valid = false;
+    if (!cull)
+        return;
+    uint64_t sig = cull_view_signature(view);
+    int k = 0;
+    while (k < CULLED_VIEWS && !(c->views[k].valid && c->views[k].signature == sig))
+        k++;
+    if (k == CULLED_VIEWS) {
+        k = (int)(c->next++ % CULLED_VIEWS);
+        c->views[k].valid = false;
         uint32_t *kept = malloc((count ? (size_t)count : 1) * sizeof *kept);
         size_t nk = kept ? cull_triangles(view, positions, vertex_count, indices, (size_t)count, kept) : SIZE_MAX;
         if (nk != SIZE_MAX) {
-            if (!c->ebo)
-                glGenBuffers(1, &c->ebo);
+            if (!c->views[k].ebo)
+                glGenBuffers(1, &c->views[k].ebo);
             /* not through GL_ELEMENT_ARRAY_BUFFER: that is the VAO's */
-            glBindBuffer(GL_COPY_WRITE_BUFFER, c->ebo);
+            glBindBuffer(GL_COPY_WRITE_BUFFER, c->views[k].ebo);
             glBufferData(GL_COPY_WRITE_BUFFER, (GLsizeiptr)(nk ? nk : 1) * (GLsizeiptr)sizeof *kept, kept,
                          GL_STREAM_DRAW);
             glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
-            c->count = (GLsizei)nk;
-            c->signature = sig;
-            c->valid = true;
+            c->views[k].count = (GLsizei)nk;
+            c->views[k].signature = sig;
+            c->views[k].valid = true;
         }
         free(kept);
     }
-    if (cull && c->valid) {
-        *ebo = c->ebo;
-        *n = c->count;
-    } else {
-        *n = count;
+    if (c->views[k].valid) {
+        *ebo = c->views[k].ebo;
+        *n = c->views[k].count;
+        r->stats.triangles_culled += (size_t)(count - *n) / 3;
     }
 }
 
@@ -1033,14 +1060,15 @@ static bool draw_drawable(Renderer *r, const Frame *f, const Draw *draws, const 
                           const Mat4 *view_projection, int width, int height, char *err, size_t errn)
 {
     const DrawItem *d = draws[dr->first].item;
-    const GpuMesh *m = draws[dr->first].mesh;
+    GpuMesh *m = draws[dr->first].mesh;
+    GpuBatch *batch = dr->batch != NO_INDEX ? &r->batches[dr->batch] : NULL;
     /* the G-buffer holds colours before fog: the light pass fogs */
     unsigned key = dr->light_set ? (dr->key & ((1u << SHADER_FOG_SHIFT) - 1)) | SHADER_GBUFFER : dr->key;
     Program *p = use_program(r, key, false, f, vp, err, errn);
     if (!p)
         return false;
-    if (!dr->batch)
-        set_appearance(p, d, m, dr->texture);
+    if (!batch)
+        set_appearance(p, d, m, dr->texture != NO_INDEX ? &r->textures[dr->texture] : NULL);
     if (dr->transparent) {
         glEnable(GL_BLEND);
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -1049,7 +1077,7 @@ static bool draw_drawable(Renderer *r, const Frame *f, const Draw *draws, const 
         glDisable(GL_BLEND);
         glDepthMask(GL_TRUE);
     }
-    if (!dr->batch) {
+    if (!batch) {
         float m16[16];
         mat4_to_float(&d->model, m16);
         glUniformMatrix4fv(loc(p, "u_model"), 1, GL_FALSE, m16);
@@ -1073,9 +1101,10 @@ static bool draw_drawable(Renderer *r, const Frame *f, const Draw *draws, const 
         glDisable(GL_CULL_FACE);
     }
     glUniform1i(loc(p, "u_two_sided"), !m->solid);
-    CullView view = { *view_projection, width, height, m->solid && m->primitive == MESH_TRIANGLES, mirrored };
-    if (dr->batch) {
-        GpuBatch *b = dr->batch;
+    CullView view = { d->model, *view_projection, width, height, m->solid && m->primitive == MESH_TRIANGLES, mirrored };
+    if (batch) {
+        GpuBatch *b = batch;
+        mat4_identity(&view.model); /* world-space vertices */
         GLuint ebo = b->buffers[1];
         GLsizei count;
         pick_indices(r, &b->culled, &view, b->positions, b->vertex_count, b->indices, b->index_count, &ebo, &count);
@@ -1083,13 +1112,13 @@ static bool draw_drawable(Renderer *r, const Frame *f, const Draw *draws, const 
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo);
         if (count)
             glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, NULL);
+        r->stats.triangles_drawn += (size_t)count / 3;
         return true;
     }
     GLuint ebo = m->buffers[4];
     GLsizei count = m->index_count;
     if (m->primitive == MESH_TRIANGLES) {
-        mat4_mul(view_projection, &d->model, &view.mvp);
-        pick_indices(r, &draws[dr->first].mesh->culled, &view, m->cpu_positions, m->cpu_vertices, m->cpu_indices,
+        pick_indices(r, &m->culled, &view, m->cpu_positions, m->cpu_vertices, m->cpu_indices,
                      m->index_count, &ebo, &count);
     }
     glBindVertexArray(m->vao);
@@ -1099,6 +1128,8 @@ static bool draw_drawable(Renderer *r, const Frame *f, const Draw *draws, const 
     GLenum prim = m->primitive == MESH_TRIANGLES ? GL_TRIANGLES : m->primitive == MESH_LINES ? GL_LINES : GL_POINTS;
     if (count)
         glDrawElements(prim, count, GL_UNSIGNED_INT, NULL);
+    if (prim == GL_TRIANGLES)
+        r->stats.triangles_drawn += (size_t)count / 3;
     return true;
 }
 
@@ -1138,6 +1169,7 @@ static bool light_pass(Renderer *r, const Frame *f, const DrawItem *const *sets,
 
 void renderer_set_lighting(Renderer *r, RenderLighting how) { r->lighting = how; }
 void renderer_set_culling(Renderer *r, RenderCulling how) { r->culling = how; }
+RenderStats renderer_stats(const Renderer *r) { return r->stats; }
 
 bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err, size_t errn)
 {
@@ -1216,13 +1248,16 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
         Drawable *dr = &drs[nd++];
         memset(dr, 0, sizeof *dr);
         dr->first = k;
-        dr->batch = run >= 2 ? batch_for(r, draws + k, run) : NULL;
-        dr->count = dr->batch ? run : 1;
-        dr->key = dr->batch ? SHADER_LIT | SHADER_BATCHED | (unsigned)r->fog.kind << SHADER_FOG_SHIFT
-                            : shape_key(r, draws[k].item, m, f->base_url, &dr->texture);
+        GpuBatch *batch = run >= 2 ? batch_for(r, draws + k, run) : NULL;
+        GpuTexture *texture = NULL;
+        dr->batch = batch ? (size_t)(batch - r->batches) : NO_INDEX;
+        dr->count = batch ? run : 1;
+        dr->key = batch ? SHADER_LIT | SHADER_BATCHED | (unsigned)r->fog.kind << SHADER_FOG_SHIFT
+                        : shape_key(r, draws[k].item, m, f->base_url, &texture);
+        dr->texture = texture ? (size_t)(texture - r->textures) : NO_INDEX;
         dr->transparent = draws[k].transparent;
         if ((dr->key & SHADER_LIT) && !dr->transparent)
-            deferrable += dr->batch ? (size_t)dr->batch->index_count / 3 : (size_t)m->index_count / 3;
+            deferrable += batch ? (size_t)batch->index_count / 3 : (size_t)m->index_count / 3;
         k += dr->count - 1;
     }
     bool deferred = r->lighting == RENDER_LIGHTING_DEFERRED ? deferrable > 0
@@ -1233,6 +1268,8 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
     bool own = framebuffers_size(fb, width, height);
     const DrawItem *sets[GBUFFER_MAX_SETS];
     int nsets = deferred && own && framebuffers_gbuffer(fb) ? assign_light_sets(f, draws, drs, nd, sets) : 0;
+    memset(&r->stats, 0, sizeof r->stats);
+    r->stats.light_sets = nsets;
     glBindFramebuffer(GL_FRAMEBUFFER, own ? fb->colour_fbo : 0);
     glViewport(0, 0, width, height);
     glClearColor(0, 0, 0, 1);

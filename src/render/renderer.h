@@ -15,6 +15,10 @@ typedef struct Renderer Renderer;
 /* A GL context must be current. */
 Renderer *renderer_new(char *err, size_t errn);
 void renderer_free(Renderer *r);
+/* Forgets every mesh, batch and texture. The caches are keyed by node, so
+ * call it before drawing another scene: a node of a new scene may sit
+ * where a freed one was. */
+void renderer_reset(Renderer *r);
 
 /* How opaque lit shapes are lit (framebuffers.h): AUTO defers when they have
  * more than DEFERRED_TRIANGLES_PER_PIXEL triangles a pixel; the others
@@ -30,7 +34,16 @@ typedef enum { RENDER_CULLING_AUTO, RENDER_CULLING_OFF, RENDER_CULLING_ALL } Ren
 #define RENDER_CULLING_MIN_TRIANGLES 4096
 void renderer_set_culling(Renderer *r, RenderCulling how);
 
-/* Draws the frame into the current framebuffer of width x height. */
+/* What the last frame did: sets of lights of its deferred pass (0: all
+ * forward), triangles given to GL and triangles culled before. */
+typedef struct {
+    int light_sets;
+    size_t triangles_drawn, triangles_culled;
+} RenderStats;
+RenderStats renderer_stats(const Renderer *r);
+
+/* Draws the frame, width x height, through the renderer's own
+ * framebuffer into framebuffer 0 (the context's), which it leaves bound. */
 bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err, size_t errn);
 
 /* The headlight (NavigationInfo.headlight, 4.6.6) as the last frame had it. */
