@@ -571,6 +571,58 @@ static void test_many_batches_and_textures(void **state)
     assert_true(lit > 100);
 }
 
+/* Shapes that see 2 to 7 lights (nested Groups, each with a
+ * DirectionalLight: 4.6.6 scoping) in three kinds of shape: more program
+ * variants than the renderer is told to keep (8), so programs are
+ * dropped and linked again within a frame. Forward and deferred must
+ * still agree. */
+static void test_many_light_counts(void **state)
+{
+    Gpu *g = *state;
+    static char text[64 * 1024];
+    size_t len = (size_t)snprintf(text, sizeof text, "#VRML V2.0 utf8\nViewpoint { position 0 0 14 }\n");
+    static const char *const looks[3] = {
+        "appearance Appearance { material Material { diffuseColor 0.8 0.6 0.4 } } geometry Box { size 0.6 0.6 0.6 }",
+        "appearance Appearance { material Material { } } geometry IndexedFaceSet { coord Coordinate { point [ 0 0 0, "
+        "0.6 0 0, 0 0.6 0 ] } coordIndex [ 0 1 2 ] color Color { color [ 1 0 0, 0 1 0, 0 0 1 ] } }",
+        "appearance Appearance { material Material { } texture PixelTexture { image 1 1 3 0x80ff40 } } "
+        "geometry Box { size 0.6 0.6 0.6 }",
+    };
+    const int depth = 6;
+    for (int k = 0; k < depth; k++) {
+        len += (size_t)snprintf(text + len, sizeof text - len,
+                                "Group { children [ DirectionalLight { direction %g -1 -1 intensity 0.05 }\n", k * 0.1);
+        for (int j = 0; j < 3; j++)
+            len += (size_t)snprintf(text + len, sizeof text - len,
+                                    "Transform { translation %d %d 0 children Shape { %s } }\n", k * 3 - 8,
+                                    j * 3 - 3, looks[j]);
+    }
+    for (int k = 0; k < depth; k++)
+        len += (size_t)snprintf(text + len, sizeof text - len, "] }\n");
+    Parsed p;
+    parsed_text(&p, text);
+    if (!p.scene)
+        diag_print(&p.diags, stderr);
+    assert_non_null(p.scene);
+    renderer_reset(g->r);
+    renderer_keep_programs(g->r, 8);
+    static unsigned char forward[W * H * 4], deferred[W * H * 4];
+    render_into(g, p.scene, RENDER_LIGHTING_FORWARD, forward);
+    render_into(g, p.scene, RENDER_LIGHTING_DEFERRED, deferred);
+    assert_true(renderer_stats(g->r).light_sets >= depth);
+    renderer_set_lighting(g->r, g->lighting);
+    renderer_keep_programs(g->r, RENDER_PROGRAMS_MAX);
+    int differ = 0, lit = 0;
+    for (size_t k = 0; k < sizeof forward; k++) {
+        differ += abs(forward[k] - deferred[k]) > 1;
+        lit += k % 4 == 1 && forward[k] > 40;
+    }
+    printf("  %d channels differ, %d lit pixels\n", differ, lit);
+    parsed_free(&p);
+    assert_int_equal(differ, 0);
+    assert_true(lit > 200);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -588,6 +640,7 @@ int main(void)
         cmocka_unit_test(test_deferred_equals_forward),
         cmocka_unit_test(test_culling_keeps_pixels),
         cmocka_unit_test(test_many_batches_and_textures),
+        cmocka_unit_test(test_many_light_counts),
     };
     return run_both_ways(tests);
 }

@@ -75,17 +75,33 @@ typedef struct {
 /* A linked program and its uniform locations, looked up once per name:
  * thousands of shapes a frame set the same few dozen uniforms. */
 typedef struct {
+    unsigned key;          /* the variant (shaders.h) */
+    int lights[3];         /* its light loops' bounds, by kind */
+    bool light_pass;       /* the deferred light pass, not a shape's */
     GLuint id;
-    NameMap locations; /* name -> location + 2 (0 means not looked up) */
-    unsigned frame;    /* the frame its per-frame uniforms were set for */
-    bool lights_set;   /* and the lights of this scope of DirectionalLights: */
-    const size_t *light_scope;
-    size_t light_scope_count;
+    NameMap locations;     /* name -> location + 2 (0 means not looked up) */
+    unsigned frame;        /* the frame its per-frame uniforms were set for */
+    unsigned used;         /* the frame it last drew in */
+    unsigned light_serial; /* the LightList its light uniforms hold */
 } Program;
 
+
+/* The lights of the shapes of one scope of DirectionalLights (4.6.6),
+ * sorted by kind, made again when the scope or the frame changes. */
+typedef struct {
+    unsigned serial; /* new for every list made; 0 is none */
+    unsigned frame;
+    const size_t *scope;
+    size_t scope_count;
+    Light lights[SHADER_MAX_LIGHTS];
+    int count[3];    /* by LightKind */
+} LightList;
+
 struct Renderer {
-    Program shapes[SHADER_VARIANTS]; /* linked when first needed */
-    Program light_pass[3];           /* deferred, by fog kind */
+    Program *programs[RENDER_PROGRAMS_MAX];
+    size_t nprograms, programs_kept; /* renderer_keep_programs */
+    LightList light_list;            /* the last scope's */
+    unsigned light_serial;
     Program background;
     RenderLighting lighting;
     RenderCulling culling;
@@ -159,18 +175,16 @@ Renderer *renderer_new(char *err, size_t errn)
         snprintf(err, errn, "out of memory");
         return NULL;
     }
-    for (unsigned k = 0; k < SHADER_VARIANTS; k++)
-        name_map_init(&r->shapes[k].locations);
-    for (unsigned k = 0; k < 3; k++)
-        name_map_init(&r->light_pass[k].locations);
+    r->programs_kept = RENDER_PROGRAMS_MAX;
     name_map_init(&r->background.locations);
-    /* the variant every lit shape without extras uses: a broken GL shows
-     * at once */
-    char defines[256];
-    shader_variant_defines(SHADER_LIT, defines, sizeof defines);
-    r->shapes[SHADER_LIT].id = link_program(defines, shape_vertex_shader, shape_fragment_shader, true, err, errn);
-    r->background.id = r->shapes[SHADER_LIT].id
-        ? link_program("", background_vertex_shader, background_fragment_shader, false, err, errn) : 0;
+    /* the background and a lit variant at once: a broken GL shows here */
+    char defines[512];
+    static const int headlight[3] = { 1, 0, 0 };
+    shader_variant_defines(SHADER_LIT, headlight, defines, sizeof defines);
+    GLuint lit = link_program(defines, shape_vertex_shader, shape_fragment_shader, true, err, errn);
+    glDeleteProgram(lit);
+    r->background.id = lit ? link_program("", background_vertex_shader, background_fragment_shader, false, err, errn)
+                           : 0;
     if (!r->background.id) {
         renderer_free(r);
         return NULL;
@@ -198,6 +212,13 @@ static void drop_batch(GpuBatch *b)
     free(b->indices);
 }
 
+static void drop_program(Program *p)
+{
+    glDeleteProgram(p->id);
+    name_map_free(&p->locations);
+    free(p);
+}
+
 void renderer_reset(Renderer *r)
 {
     for (size_t k = 0; k < r->nmeshes; k++)
@@ -221,16 +242,8 @@ void renderer_free(Renderer *r)
     free(r->textures);
     free(r->index_keys);
     free(r->index_slots);
-    for (unsigned k = 0; k < SHADER_VARIANTS; k++) {
-        if (r->shapes[k].id)
-            glDeleteProgram(r->shapes[k].id);
-        name_map_free(&r->shapes[k].locations);
-    }
-    for (unsigned k = 0; k < 3; k++) {
-        if (r->light_pass[k].id)
-            glDeleteProgram(r->light_pass[k].id);
-        name_map_free(&r->light_pass[k].locations);
-    }
+    for (size_t k = 0; k < r->nprograms; k++)
+        drop_program(r->programs[k]);
     framebuffers_release(&r->framebuffers);
     if (r->background.id)
         glDeleteProgram(r->background.id);
@@ -621,47 +634,54 @@ static void upload_light(Program *p, int k, const Light *l)
 
 static bool is_directional(const LightItem *li) { return strcmp(li->node->type->name, "DirectionalLight") == 0; }
 
-/* The lights of one shape: the headlight, the DirectionalLights in its
+/* The lights of a shape: the headlight, the DirectionalLights in its
  * scope, every Point and SpotLight (their radius is tested per pixel);
- * uploaded by kind, in that order within a kind (shaders.c). */
-static void set_lights(Program *p, const Frame *f, const DrawItem *d)
+ * sorted by kind, in that order within a kind (shaders.c). */
+static const LightList *lights_of(Renderer *r, const Frame *f, const DrawItem *d)
 {
-    Light lights[SHADER_MAX_LIGHTS];
+    LightList *l = &r->light_list;
+    const size_t *scope = f->scope_ids + d->scope_first;
+    if (l->serial && l->frame == r->frame && l->scope_count == d->scope_count &&
+        (d->scope_count == 0 || memcmp(scope, l->scope, d->scope_count * sizeof *scope) == 0))
+        return l;
+    Light found[SHADER_MAX_LIGHTS];
     int n = 0;
     if (renderer_headlight_on(f))
-        headlight_params(f, &lights[n++]);
+        headlight_params(f, &found[n++]);
     for (size_t j = 0; j < d->scope_count && n < SHADER_MAX_LIGHTS; j++) {
-        light_params(&f->lights[f->scope_ids[d->scope_first + j]], &lights[n]);
-        n += lights[n].on;
+        light_params(&f->lights[f->scope_ids[d->scope_first + j]], &found[n]);
+        n += found[n].on;
     }
     for (size_t j = 0; j < f->nlights && n < SHADER_MAX_LIGHTS; j++) {
         if (is_directional(&f->lights[j]))
             continue;
-        light_params(&f->lights[j], &lights[n]);
-        n += lights[n].on;
+        light_params(&f->lights[j], &found[n]);
+        n += found[n].on;
     }
     int k = 0;
-    static const char *const ends[3] = { "u_directional_end", "u_point_end", "u_light_end" };
     for (int kind = LIGHT_DIRECTIONAL; kind <= LIGHT_SPOT; kind++) {
+        l->count[kind] = 0;
         for (int j = 0; j < n; j++)
-            if (lights[j].kind == (LightKind)kind)
-                upload_light(p, k++, &lights[j]);
-        glUniform1i(loc(p, ends[kind]), k);
+            if (found[j].kind == (LightKind)kind) {
+                l->lights[k++] = found[j];
+                l->count[kind]++;
+            }
     }
+    l->serial = ++r->light_serial ? r->light_serial : ++r->light_serial;
+    l->frame = r->frame;
+    l->scope = scope;
+    l->scope_count = d->scope_count;
+    return l;
 }
 
-/* Sets the lights when the shape's scope of DirectionalLights differs
- * from the one the program has. */
-static void lights_for(Program *p, const Frame *f, const DrawItem *d)
+/* A program's light uniforms, unless it holds that list already. */
+static void upload_lights(Program *p, const LightList *l)
 {
-    const size_t *scope = f->scope_ids + d->scope_first;
-    if (p->lights_set && d->scope_count == p->light_scope_count &&
-        (d->scope_count == 0 || memcmp(scope, p->light_scope, d->scope_count * sizeof *scope) == 0))
+    if (p->light_serial == l->serial)
         return;
-    set_lights(p, f, d);
-    p->lights_set = true;
-    p->light_scope = scope;
-    p->light_scope_count = d->scope_count;
+    for (int k = 0; k < l->count[0] + l->count[1] + l->count[2]; k++)
+        upload_light(p, k, &l->lights[k]);
+    p->light_serial = l->serial;
 }
 
 /* 6.49 TextureTransform: Tc' = -C S R C T Tc, as a 3x3 matrix. */
@@ -691,24 +711,50 @@ static void set_fog(Program *p, const Fog *fog)
     glUniformMatrix4fv(loc(p, "u_fog_to_local"), 1, GL_FALSE, m);
 }
 
-/* A program of a shape variant or of the light pass, in use, with this
- * frame's uniforms set. */
-static Program *use_program(Renderer *r, unsigned key, bool light_pass, const Frame *f, const float vp[16],
-                            char *err, size_t errn)
+/* The program of a shape variant or of the light pass for shapes with
+ * these lights (lights[kind]: how many), in use, with this frame's
+ * uniforms set. */
+static Program *use_program(Renderer *r, unsigned key, bool light_pass, const int lights[3], const Frame *f,
+                            const float vp[16], char *err, size_t errn)
 {
-    Program *p = light_pass ? &r->light_pass[key >> SHADER_FOG_SHIFT] : &r->shapes[key];
-    if (!p->id) {
-        char defines[256];
-        shader_variant_defines(key, defines, sizeof defines);
+    Program *p = NULL;
+    for (size_t k = 0; k < r->nprograms && !p; k++) {
+        Program *c = r->programs[k];
+        if (c->key == key && c->light_pass == light_pass && memcmp(c->lights, lights, sizeof c->lights) == 0)
+            p = c;
+    }
+    if (!p) {
+        p = calloc(1, sizeof *p);
+        if (!p) {
+            snprintf(err, errn, "out of memory");
+            return NULL;
+        }
+        char defines[512];
+        shader_variant_defines(key, lights, defines, sizeof defines);
         p->id = light_pass ? link_program(defines, deferred_vertex_shader, deferred_fragment_shader, true, err, errn)
                            : link_program(defines, shape_vertex_shader, shape_fragment_shader, true, err, errn);
-        if (!p->id)
+        if (!p->id) {
+            free(p);
             return NULL;
+        }
+        p->key = key;
+        p->light_pass = light_pass;
+        memcpy(p->lights, lights, sizeof p->lights);
+        name_map_init(&p->locations);
+        if (r->nprograms >= r->programs_kept) {
+            size_t oldest = 0;
+            for (size_t k = 1; k < r->nprograms; k++)
+                if (r->programs[k]->used < r->programs[oldest]->used)
+                    oldest = k;
+            drop_program(r->programs[oldest]);
+            r->programs[oldest] = r->programs[--r->nprograms];
+        }
+        r->programs[r->nprograms++] = p;
     }
     glUseProgram(p->id);
+    p->used = r->frame;
     if (p->frame != r->frame) {
         p->frame = r->frame;
-        p->lights_set = false;
         glUniformMatrix4fv(loc(p, "u_view_projection"), 1, GL_FALSE, vp);
         float eye[3] = { (float)f->eye[0], (float)f->eye[1], (float)f->eye[2] };
         set_vec3(p, "u_eye", eye);
@@ -1064,7 +1110,9 @@ static bool draw_drawable(Renderer *r, const Frame *f, const Draw *draws, const 
     GpuBatch *batch = dr->batch != NO_INDEX ? &r->batches[dr->batch] : NULL;
     /* the G-buffer holds colours before fog: the light pass fogs */
     unsigned key = dr->light_set ? (dr->key & ((1u << SHADER_FOG_SHIFT) - 1)) | SHADER_GBUFFER : dr->key;
-    Program *p = use_program(r, key, false, f, vp, err, errn);
+    static const int no_lights[3] = { 0, 0, 0 };
+    const LightList *lights = (key & SHADER_LIT) && !(key & SHADER_GBUFFER) ? lights_of(r, f, d) : NULL;
+    Program *p = use_program(r, key, false, lights ? lights->count : no_lights, f, vp, err, errn);
     if (!p)
         return false;
     if (!batch)
@@ -1087,9 +1135,8 @@ static bool draw_drawable(Renderer *r, const Frame *f, const Draw *draws, const 
                         (float)nm.m[6], (float)nm.m[8], (float)nm.m[9], (float)nm.m[10] };
         glUniformMatrix3fv(loc(p, "u_normal_matrix"), 1, GL_FALSE, n9);
     }
-    /* the lights change only with the DirectionalLights in scope */
-    if ((key & SHADER_LIT) && !(key & SHADER_GBUFFER))
-        lights_for(p, f, d);
+    if (lights)
+        upload_lights(p, lights);
     /* 4.6.3.4: solid shapes cull back faces; others are lit on both
      * sides. A mirroring transform turns the winding around. */
     bool mirrored = mat4_det3(&d->model) < 0.0;
@@ -1138,15 +1185,11 @@ static bool draw_drawable(Renderer *r, const Frame *f, const Draw *draws, const 
 static bool light_pass(Renderer *r, const Frame *f, const DrawItem *const *sets, int nsets, const float vp[16],
                        char *err, size_t errn)
 {
-    Program *p = use_program(r, (unsigned)r->fog.kind << SHADER_FOG_SHIFT, true, f, vp, err, errn);
-    if (!p)
-        return false;
     static const char *const samplers[GBUFFER_TARGETS] = { "u_g_position", "u_g_normal", "u_g_diffuse",
                                                             "u_g_specular", "u_g_emissive" };
     for (int k = 0; k < GBUFFER_TARGETS; k++) {
         glActiveTexture(GL_TEXTURE1 + (GLenum)k);
         glBindTexture(GL_TEXTURE_2D, r->framebuffers.targets[k]);
-        glUniform1i(loc(p, samplers[k]), 1 + k);
     }
     glActiveTexture(GL_TEXTURE0);
     glDisable(GL_DEPTH_TEST);
@@ -1154,21 +1197,36 @@ static bool light_pass(Renderer *r, const Frame *f, const DrawItem *const *sets,
     glDisable(GL_CULL_FACE);
     glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
     glBindVertexArray(r->empty_vao);
-    for (int k = 0; k < nsets; k++) {
-        lights_for(p, f, sets[k]);
-        glStencilFunc(GL_EQUAL, k + 1, 0xFF);
-        glDrawArrays(GL_TRIANGLES, 0, 3);
+    bool ok = true;
+    for (int k = 0; k < nsets && ok; k++) {
+        const LightList *lights = lights_of(r, f, sets[k]);
+        Program *p = use_program(r, (unsigned)r->fog.kind << SHADER_FOG_SHIFT, true, lights->count, f, vp, err, errn);
+        ok = p != NULL;
+        if (ok) {
+            for (int t = 0; t < GBUFFER_TARGETS; t++)
+                glUniform1i(loc(p, samplers[t]), 1 + t);
+            upload_lights(p, lights);
+            glStencilFunc(GL_EQUAL, k + 1, 0xFF);
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+        }
     }
     for (int k = 0; k < GBUFFER_TARGETS; k++) {
         glActiveTexture(GL_TEXTURE1 + (GLenum)k);
         glBindTexture(GL_TEXTURE_2D, 0);
     }
     glActiveTexture(GL_TEXTURE0);
-    return true;
+    return ok;
 }
 
 void renderer_set_lighting(Renderer *r, RenderLighting how) { r->lighting = how; }
 void renderer_set_culling(Renderer *r, RenderCulling how) { r->culling = how; }
+
+void renderer_keep_programs(Renderer *r, size_t n)
+{
+    r->programs_kept = n < 1 ? 1 : n > RENDER_PROGRAMS_MAX ? RENDER_PROGRAMS_MAX : n;
+    while (r->nprograms > r->programs_kept)
+        drop_program(r->programs[--r->nprograms]);
+}
 RenderStats renderer_stats(const Renderer *r) { return r->stats; }
 
 bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err, size_t errn)

@@ -34,6 +34,12 @@ typedef enum { RENDER_CULLING_AUTO, RENDER_CULLING_OFF, RENDER_CULLING_ALL } Ren
 #define RENDER_CULLING_MIN_TRIANGLES 4096
 void renderer_set_culling(Renderer *r, RenderCulling how);
 
+/* Shader programs are linked per variant and per number of lights of
+ * each kind, when first needed, and kept; past n of them (at most and by
+ * default RENDER_PROGRAMS_MAX) the least recently used one goes. */
+#define RENDER_PROGRAMS_MAX 64
+void renderer_keep_programs(Renderer *r, size_t n);
+
 /* What the last frame did: sets of lights of its deferred pass (0: all
  * forward), triangles given to GL and triangles culled before. */
 typedef struct {

@@ -68,12 +68,13 @@ const char shape_vertex_shader[] =
 
 /* The lighting equations of 4.14, shared by the forward shader and the
  * deferred light pass. The lights arrive sorted by kind: directional ones
- * in [0, u_directional_end), point lights up to u_point_end, spot lights
- * up to u_light_end, so no loop carries a branch on the kind. */
+ * in [0, DIRECTIONAL_END), point lights up to POINT_END, spot lights up
+ * to LIGHT_END, so no loop branches on the kind; the bounds are the
+ * variant's constants, since llvmpipe pays dearly for loops whose bound
+ * it does not know. */
 const char lighting_functions[] =
     "#define MAX_LIGHTS " STR(SHADER_MAX_LIGHTS) "\n"
     "uniform vec3 u_eye;\n"
-    "uniform int u_directional_end, u_point_end, u_light_end;\n"
     "uniform vec3 u_light_color[MAX_LIGHTS], u_light_location[MAX_LIGHTS];\n"
     "uniform vec3 u_light_direction[MAX_LIGHTS], u_light_attenuation[MAX_LIGHTS];\n"
     "uniform vec3 u_light_local_location[MAX_LIGHTS];\n"
@@ -111,17 +112,17 @@ const char lighting_functions[] =
     "vec3 lit_colour(vec3 world, vec3 N, vec3 od, vec3 ms, vec3 me, float ma, float shin) {\n"
     "  vec3 V = normalize(u_eye - world);\n"
     "  vec3 sum = vec3(0.0);\n"
-    "  for (int i = 0; i < u_directional_end; i++)\n"
+    "  for (int i = 0; i < DIRECTIONAL_END; i++)\n"
     "    sum += light_terms(i, normalize(-u_light_direction[i]), N, V, od, ms, ma, shin);\n"
     /* a light of weight 0 (beyond its radius, outside the cone) adds
      * nothing, even where its terms are not numbers (L = -V) */
-    "  for (int i = u_directional_end; i < u_point_end; i++) {\n"
+    "  for (int i = DIRECTIONAL_END; i < POINT_END; i++) {\n"
     "    float att = attenuation(i, world);\n"
     "    vec3 L = normalize(u_light_location[i] - world);\n"
     "    vec3 t = att * light_terms(i, L, N, V, od, ms, ma, shin);\n"
     "    sum += att > 0.0 ? t : vec3(0.0);\n"
     "  }\n"
-    "  for (int i = u_point_end; i < u_light_end; i++) {\n"
+    "  for (int i = POINT_END; i < LIGHT_END; i++) {\n"
     "    float att = attenuation(i, world);\n"
     "    vec3 L = normalize(u_light_location[i] - world);\n"
     "    float ca = clamp(-dot(L, normalize(u_light_direction[i])), -1.0, 1.0);\n"
@@ -292,11 +293,13 @@ const char background_fragment_shader[] =
     "  frag = vec4(c, 1.0);\n"
     "}\n";
 
-void shader_variant_defines(unsigned key, char *buf, size_t n)
+void shader_variant_defines(unsigned key, const int lights[3], char *buf, size_t n)
 {
     snprintf(buf, n,
              "#define LIT %d\n#define BATCHED %d\n#define VERTEX_COLOR %d\n#define TEXTURED %d\n"
-             "#define GBUFFER %d\n#define FOG_KIND %u\n",
+             "#define GBUFFER %d\n#define FOG_KIND %u\n"
+             "#define DIRECTIONAL_END %d\n#define POINT_END %d\n#define LIGHT_END %d\n",
              (key & SHADER_LIT) != 0, (key & SHADER_BATCHED) != 0, (key & SHADER_VERTEX_COLOR) != 0,
-             (key & SHADER_TEXTURED) != 0, (key & SHADER_GBUFFER) != 0, key >> SHADER_FOG_SHIFT);
+             (key & SHADER_TEXTURED) != 0, (key & SHADER_GBUFFER) != 0, key >> SHADER_FOG_SHIFT, lights[0],
+             lights[0] + lights[1], lights[0] + lights[1] + lights[2]);
 }

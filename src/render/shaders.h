@@ -18,9 +18,9 @@ enum {
     SHADER_GBUFFER = 16,     /* writes the G-buffer (framebuffers.h) */
     SHADER_FOG_SHIFT = 5,
 };
-#define SHADER_VARIANTS 96 /* 32 x the three fog kinds */
-
-void shader_variant_defines(unsigned key, char *buf, size_t n);
+/* The #defines of a variant whose shapes have lights[0] directional,
+ * lights[1] point and lights[2] spot lights. */
+void shader_variant_defines(unsigned key, const int lights[3], char *buf, size_t n);
 
 extern const char shape_vertex_shader[];
 extern const char lighting_functions[];
