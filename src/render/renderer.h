@@ -21,10 +21,12 @@ void renderer_free(Renderer *r);
 void renderer_reset(Renderer *r);
 
 /* How opaque lit shapes are lit (framebuffers.h): AUTO defers when they have
- * more than DEFERRED_TRIANGLES_PER_PIXEL triangles a pixel; the others
- * force one way, for tests and benchmarks. Both give the same pixels. */
+ * more than DEFERRED_TRIANGLES_PER_PIXEL triangles a pixel (measured: the
+ * 1M-triangle mesh, 3.3 a pixel, takes 40% of the forward time deferred;
+ * 10,000 boxes, 0.4 a pixel, take 25% more); the others force one way,
+ * for tests and benchmarks. Both give the same pixels. */
 typedef enum { RENDER_LIGHTING_AUTO, RENDER_LIGHTING_FORWARD, RENDER_LIGHTING_DEFERRED } RenderLighting;
-#define DEFERRED_TRIANGLES_PER_PIXEL 0.25
+#define DEFERRED_TRIANGLES_PER_PIXEL 1.0
 void renderer_set_lighting(Renderer *r, RenderLighting how);
 
 /* Which triangle meshes and batches are culled on the CPU (cull.h): AUTO
