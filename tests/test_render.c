@@ -521,6 +521,74 @@ static void test_culling_keeps_pixels(void **state)
     }
 }
 
+/* A fixed linear congruential sequence in [0, 1). */
+static double next_random(uint32_t *seed)
+{
+    *seed = *seed * 1664525u + 1013904223u;
+    return (double)(*seed >> 8) / 16777216.0;
+}
+
+/* Random small triangles (0.05 to 3 pixels, both windings, at random
+ * depths, some crossing the viewport's edges), each its own colour, in a
+ * solid mesh: culled and unculled frames must be byte-identical. */
+static void test_culling_random_triangles(void **state)
+{
+    Gpu *g = *state;
+    enum { TRIANGLES = 8000 };
+    size_t cap = 1u << 20, len = 0;
+    char *text = malloc(cap);
+    assert_non_null(text);
+    uint32_t seed = 12345;
+    len += (size_t)snprintf(text + len, cap - len,
+                            "#VRML V2.0 utf8\nViewpoint { position 0 0 5 }\nShape { geometry IndexedFaceSet {\n"
+                            "  colorPerVertex FALSE coord Coordinate { point [\n");
+    /* the view is 4.14 units high at z = 0, 120 pixels: 29 pixels a unit */
+    for (int t = 0; t < TRIANGLES; t++) {
+        double cx = next_random(&seed) * 6.0 - 3.0;
+        double cy = next_random(&seed) * 4.6 - 2.3;
+        double cz = next_random(&seed) * 2.0 - 1.0;
+        double size = (0.05 + next_random(&seed) * 3.0) / 29.0;
+        for (int v = 0; v < 3; v++) {
+            double x = cx + (next_random(&seed) - 0.5) * size;
+            double y = cy + (next_random(&seed) - 0.5) * size;
+            double z = cz + (next_random(&seed) - 0.5) * size;
+            len += (size_t)snprintf(text + len, cap - len, "%.6f %.6f %.6f,\n", x, y, z);
+        }
+    }
+    len += (size_t)snprintf(text + len, cap - len, "] } coordIndex [\n");
+    for (int t = 0; t < TRIANGLES; t++)
+        len += (size_t)snprintf(text + len, cap - len, "%d %d %d -1\n", 3 * t, 3 * t + 1, 3 * t + 2);
+    len += (size_t)snprintf(text + len, cap - len, "] color Color { color [\n");
+    for (int t = 0; t < TRIANGLES; t++) {
+        double r = next_random(&seed), gr = next_random(&seed), b = 0.2 + 0.8 * next_random(&seed);
+        len += (size_t)snprintf(text + len, cap - len, "%.3f %.3f %.3f,\n", r, gr, b);
+    }
+    snprintf(text + len, cap - len, "] } } }\n");
+    Parsed p;
+    parsed_text(&p, text);
+    free(text);
+    assert_non_null(p.scene);
+    renderer_reset(g->r);
+    static unsigned char all[W * H * 4], none[W * H * 4];
+    renderer_set_culling(g->r, RENDER_CULLING_ALL);
+    render_into(g, p.scene, g->lighting, all);
+    RenderStats culled = renderer_stats(g->r);
+    renderer_set_culling(g->r, RENDER_CULLING_OFF);
+    render_into(g, p.scene, g->lighting, none);
+    renderer_set_culling(g->r, RENDER_CULLING_AUTO);
+    int differ = 0, drawn = 0;
+    for (size_t k = 0; k < sizeof all; k++) {
+        differ += all[k] != none[k];
+        drawn += k % 4 == 2 && none[k] > 0;
+    }
+    printf("  %zu of %d random triangles culled, %d channels differ, %d pixels drawn\n", culled.triangles_culled,
+           TRIANGLES, differ, drawn);
+    parsed_free(&p);
+    assert_int_equal(differ, 0);
+    assert_true(culled.triangles_culled > TRIANGLES / 3);
+    assert_true(drawn > 500);
+}
+
 /* More batches and textures than their arrays first hold, and a
  * transparent textured shape whose texture is first read late: the draw
  * calls must not hold pointers into arrays that move (the sanitizer
@@ -639,6 +707,7 @@ int main(void)
         cmocka_unit_test(test_shininess_zero),
         cmocka_unit_test(test_deferred_equals_forward),
         cmocka_unit_test(test_culling_keeps_pixels),
+        cmocka_unit_test(test_culling_random_triangles),
         cmocka_unit_test(test_many_batches_and_textures),
         cmocka_unit_test(test_many_light_counts),
     };
