@@ -124,6 +124,46 @@ static void test_background_sky(void **state)
                  W / 2, 0, 0, 0, 255);
 }
 
+/* An ImageTexture none of whose URLs reads is drawn untextured (the
+ * Material's colour) with one warning at its statement, not one a frame;
+ * a PROTO instance is named by the instance's statement. */
+static void test_unreadable_texture_warns(void **state)
+{
+    Gpu *g = *state;
+    Parsed p;
+    parsed_text(&p, "#VRML V2.0 utf8\nViewpoint { position 0 0 3 }\nNavigationInfo { headlight FALSE }\n"
+                    "PROTO Tex [] { ImageTexture { url \"inside-proto.png\" } }\n"
+                    "Shape { appearance Appearance { material Material { emissiveColor 0 1 0 }\n"
+                    "  texture ImageTexture { url [ \"no-such-file.png\" \"nor-this.jpg\" ] } }\n"
+                    "  geometry IndexedFaceSet { coord Coordinate { point [ -1 -1 0, 1 -1 0, 1 1 0, -1 1 0 ] }\n"
+                    "    coordIndex [ 0 1 2 3 ] } }\n"
+                    "Transform { translation 5 0 0 children Shape { appearance Appearance { texture Tex { } }\n"
+                    "  geometry Box { } } }\n");
+    assert_non_null(p.scene);
+    renderer_reset(g->r);
+    DiagList warnings;
+    diag_init(&warnings);
+    renderer_report_to(g->r, &warnings);
+    char err[256];
+    for (int frame = 0; frame < 2; frame++) {
+        Frame f;
+        assert_true(frame_collect(p.scene, NULL, &f));
+        assert_true(renderer_draw(g->r, &f, W, H, err, sizeof err));
+        frame_free(&f);
+    }
+    glFinish();
+    const unsigned char *px = offscreen_pixels(g->ctx) + ((size_t)(H / 2) * W + W / 2) * 4;
+    renderer_report_to(g->r, NULL);
+    diag_print(&warnings, stdout);
+    assert_int_equal(warnings.count, 2);
+    assert_true(warnings.items[0].line == 6 && strstr(warnings.items[0].message, "2 urls") &&
+                strstr(warnings.items[0].message, "no-such-file.png"));
+    assert_true(warnings.items[1].line == 9 && strstr(warnings.items[1].message, "inside-proto.png"));
+    assert_true(px[0] < 3 && px[1] > 252 && px[2] < 3); /* the emissive green, untextured */
+    diag_free(&warnings);
+    parsed_free(&p);
+}
+
 /* A solid shape under a mirroring transform is drawn with glFrontFace
  * GL_CW; the next frame's Background must not be culled by it. */
 static void test_background_after_mirrored_shape(void **state)
@@ -313,6 +353,7 @@ int main(void)
         cmocka_unit_test(test_cycle_in_graph),
         cmocka_unit_test(test_image_texture),
         cmocka_unit_test(test_background_after_mirrored_shape),
+        cmocka_unit_test(test_unreadable_texture_warns),
     };
     return run_both_ways(tests);
 }

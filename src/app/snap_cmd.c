@@ -148,6 +148,8 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
     double *ticks = NULL;
     char **fields = NULL;
     char err[1024];
+    DiagList render_warnings; /* what the renderer could not draw */
+    diag_init(&render_warnings);
     if (!w) {
         fprintf(stderr, "vrml snap: out of memory\n");
         goto cleanup;
@@ -225,6 +227,7 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
     qsort(ticks, nticks, sizeof *ticks, compare_doubles);
     SnapshotSink sink = { out_dir, jsonl, (const char *const *)fields };
     bool progress = isatty(fileno(stderr)) && snaps.nat > 1;
+    renderer_report_to(r, &render_warnings);
     size_t next = 0;
     for (size_t k = 0; k < nticks; k++) {
         if (k && ticks[k] == ticks[k - 1])
@@ -232,8 +235,16 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
         sim_clock_set(&clock, ticks[k]);
         world_tick(w);
         while (next < snaps.nat && snaps.at[next] == ticks[k]) {
-            if (!snapshot_take(r, ctx, &sink, (int)next, ticks[k], w, scene, width, height, ss,
-                               rgb, err, sizeof err)) {
+            bool taken = snapshot_take(r, ctx, &sink, (int)next, ticks[k], w, scene, width, height, ss, rgb, err,
+                                       sizeof err);
+            if (render_warnings.count) {
+                if (progress && next)
+                    fputc('\n', stderr);
+                diag_print(&render_warnings, stderr);
+                diag_free(&render_warnings);
+                diag_init(&render_warnings);
+            }
+            if (!taken) {
                 fprintf(stderr, "vrml snap: %s\n", err);
                 goto cleanup;
             }
@@ -254,6 +265,7 @@ cleanup:
     free(rgb);
     free(fields);
     renderer_free(r);
+    diag_free(&render_warnings);
     offscreen_free(ctx);
     timeline_free(&tl);
     world_free(w);

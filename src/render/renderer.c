@@ -106,6 +106,7 @@ struct Renderer {
     RenderLighting lighting;
     RenderCulling culling;
     RenderStats stats; /* of the last frame */
+    DiagList *warnings; /* renderer_report_to; NULL: none kept */
     Framebuffers framebuffers;
     unsigned frame;
     Fog fog;                         /* this frame's */
@@ -459,23 +460,31 @@ static bool pixel_texture(const Node *t, TexturePixels *out)
 }
 
 /* 6.22 ImageTexture: the first of its URLs that reads as an image, local
- * files relative to the world (fetching URLs is the resource issue's).
- * Image files list rows top to bottom: they are turned over. */
-static bool image_texture(const Node *t, const char *base, TexturePixels *out)
+ * files relative to the world (fetching URLs is the resource issue's;
+ * 4.5.3: inside a PROTO too, relative to the file that instantiates it).
+ * Image files list rows top to bottom: they are turned over. Without
+ * one, why the first URL failed goes to why. */
+static bool image_texture(const Node *t, const char *base, TexturePixels *out, char *why, size_t whyn)
 {
     const Value *urls = node_field(t, "url");
     for (size_t k = 0; k < urls->u.mf.count; k++) {
+        const char *url = ((char **)urls->u.mf.data)[k];
         char *fragment = NULL;
-        char *path = resource_resolve_local(base, ((char **)urls->u.mf.data)[k], &fragment);
+        char *path = resource_resolve_local(base, url, &fragment);
         free(fragment);
-        if (!path)
+        if (!path) {
+            if (k == 0)
+                snprintf(why, whyn, "\"%s\" is not a local file", url);
             continue;
+        }
         unsigned char *px = NULL;
         int w = 0, h = 0, c = 0;
         char err[256];
         bool ok = image_read_u8(path, &px, &w, &h, &c, err, sizeof err);
         free(path);
         if (!ok || w <= 0 || h <= 0 || c < 1 || c > 4) {
+            if (k == 0)
+                snprintf(why, whyn, "\"%s\": %s", url, ok ? "not a 1 to 4 channel image" : err);
             free(px);
             continue;
         }
@@ -529,7 +538,20 @@ static GpuTexture *texture_for(Renderer *r, const Node *t, const char *base)
         r->textures_cap = cap;
     }
     TexturePixels tp = { NULL, 0, 0, 0 };
-    bool ok = pixel ? pixel_texture(t, &tp) : image_texture(t, base, &tp);
+    char why[512] = "";
+    bool ok = pixel ? pixel_texture(t, &tp) : image_texture(t, base, &tp, why, sizeof why);
+    size_t urls = pixel ? 0 : node_field(t, "url")->u.mf.count;
+    if (!ok && urls && r->warnings) {
+        /* once per texture (it is kept as none), at the statement of the
+         * file that holds it: a node copied into a PROTO instance is
+         * told by the instance */
+        const Node *at = t;
+        while (at->owner)
+            at = at->owner;
+        diag_add(r->warnings, DIAG_WARNING, base ? base : "(world)", at->line, at->col,
+                 "ImageTexture: none of its %zu url%s could be read as an image (%s); drawn untextured", urls,
+                 urls == 1 ? "" : "s", why);
+    }
     GpuTexture *g = &r->textures[r->ntextures++];
     g->texture = t;
     g->signature = sig;
@@ -1220,6 +1242,7 @@ static bool light_pass(Renderer *r, const Frame *f, const DrawItem *const *sets,
 
 void renderer_set_lighting(Renderer *r, RenderLighting how) { r->lighting = how; }
 void renderer_set_culling(Renderer *r, RenderCulling how) { r->culling = how; }
+void renderer_report_to(Renderer *r, DiagList *warnings) { r->warnings = warnings; }
 
 void renderer_keep_programs(Renderer *r, size_t n)
 {

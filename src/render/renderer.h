@@ -6,6 +6,7 @@
 #define VRML_RENDERER_H
 
 #include "collect.h"
+#include "../core/diag.h"
 
 #include <stdbool.h>
 #include <stddef.h>
@@ -35,6 +36,11 @@ void renderer_set_lighting(Renderer *r, RenderLighting how);
 typedef enum { RENDER_CULLING_AUTO, RENDER_CULLING_OFF, RENDER_CULLING_ALL } RenderCulling;
 #define RENDER_CULLING_MIN_TRIANGLES 4096
 void renderer_set_culling(Renderer *r, RenderCulling how);
+
+/* Where the renderer reports what it cannot draw as the world says (an
+ * ImageTexture none of whose URLs reads): each once, as a warning; NULL
+ * (the default) keeps none. */
+void renderer_report_to(Renderer *r, DiagList *warnings);
 
 /* Shader programs are linked per variant and per number of lights of
  * each kind, when first needed, and kept; past n of them (at most and by
