@@ -444,7 +444,7 @@ static void test_deferred_equals_forward(void **state)
  * precision). */
 static char *culling_world(double offset)
 {
-    size_t cap = 4u << 20, len = 0;
+    size_t cap = 8u << 20, len = 0; /* about 4 MB are written */
     char *text = malloc(cap);
     assert_non_null(text);
     len += (size_t)snprintf(text + len, cap - len,
@@ -466,7 +466,7 @@ static char *culling_world(double offset)
             len += (size_t)snprintf(text + len, cap - len, "%d %d %d -1 %d %d %d -1\n", a, a + 1, a + nx + 2, a,
                                     a + nx + 2, a + nx + 1);
         }
-    snprintf(text + len, cap - len,
+    len += (size_t)snprintf(text + len, cap - len,
              "] } }\n"
              "Transform { translation 1.5 1 1 rotation 1 1 0 0.7 children Shape {\n"
              "  appearance Appearance { material Material { diffuseColor 0.2 0.7 0.3 } } geometry Box { } } }\n"
@@ -480,6 +480,7 @@ static char *culling_world(double offset)
              "  geometry IndexedFaceSet { coord Coordinate { point [ -5 -1.5 10, 5 -1.5 10, 5 -1.5 -10, -5 -1.5 -10 ] }\n"
              "    coordIndex [ 0 1 2 3 ] } }\n"
              "] }\n");
+    assert_true(len < cap);
     return text;
 }
 
@@ -535,7 +536,7 @@ static void test_culling_random_triangles(void **state)
 {
     Gpu *g = *state;
     enum { TRIANGLES = 8000 };
-    size_t cap = 1u << 20, len = 0;
+    size_t cap = TRIANGLES * 256 + 4096, len = 0; /* a triangle takes under 200 bytes */
     char *text = malloc(cap);
     assert_non_null(text);
     uint32_t seed = 12345;
@@ -563,7 +564,8 @@ static void test_culling_random_triangles(void **state)
         double r = next_random(&seed), gr = next_random(&seed), b = 0.2 + 0.8 * next_random(&seed);
         len += (size_t)snprintf(text + len, cap - len, "%.3f %.3f %.3f,\n", r, gr, b);
     }
-    snprintf(text + len, cap - len, "] } } }\n");
+    len += (size_t)snprintf(text + len, cap - len, "] } } }\n");
+    assert_true(len < cap);
     Parsed p;
     parsed_text(&p, text);
     free(text);
@@ -639,11 +641,13 @@ static void test_many_batches_and_textures(void **state)
     assert_true(lit > 100);
 }
 
-/* Shapes that see 2 to 7 lights (nested Groups, each with a
- * DirectionalLight: 4.6.6 scoping) in three kinds of shape: more program
- * variants than the renderer is told to keep (8), so programs are
- * dropped and linked again within a frame. Forward and deferred must
- * still agree. */
+/* Shapes that see 2 to 7 lights (the headlight and nested Groups, each
+ * with a DirectionalLight: 4.6.6 scoping) in three kinds of shape: more
+ * program variants than the renderer is told to keep (8), so programs
+ * are dropped and linked again within a frame. The frame must be the
+ * same as with all programs kept, forward and deferred must agree, and
+ * each Group's box must be brighter than the one outside it (one more
+ * light: every shape its own scope's lights). */
 static void test_many_light_counts(void **state)
 {
     Gpu *g = *state;
@@ -656,39 +660,63 @@ static void test_many_light_counts(void **state)
         "appearance Appearance { material Material { } texture PixelTexture { image 1 1 3 0x80ff40 } } "
         "geometry Box { size 0.6 0.6 0.6 }",
     };
-    const int depth = 6;
-    for (int k = 0; k < depth; k++) {
+    enum { DEPTH = 6 };
+    for (int k = 0; k < DEPTH; k++) {
         len += (size_t)snprintf(text + len, sizeof text - len,
                                 "Group { children [ DirectionalLight { direction %g -1 -1 intensity 0.05 }\n", k * 0.1);
         for (int j = 0; j < 3; j++)
             len += (size_t)snprintf(text + len, sizeof text - len,
-                                    "Transform { translation %d %d 0 children Shape { %s } }\n", k * 3 - 8,
+                                    "Transform { translation %g %d 0 children Shape { %s } }\n", k * 2.5 - 6.5,
                                     j * 3 - 3, looks[j]);
     }
-    for (int k = 0; k < depth; k++)
+    for (int k = 0; k < DEPTH; k++)
         len += (size_t)snprintf(text + len, sizeof text - len, "] }\n");
+    assert_true(len < sizeof text);
     Parsed p;
     parsed_text(&p, text);
     if (!p.scene)
         diag_print(&p.diags, stderr);
     assert_non_null(p.scene);
     renderer_reset(g->r);
+    static unsigned char kept[W * H * 4], forward[W * H * 4], deferred[W * H * 4];
+    render_into(g, p.scene, RENDER_LIGHTING_FORWARD, kept); /* all programs kept */
     renderer_keep_programs(g->r, 8);
-    static unsigned char forward[W * H * 4], deferred[W * H * 4];
     render_into(g, p.scene, RENDER_LIGHTING_FORWARD, forward);
+    render_into(g, p.scene, RENDER_LIGHTING_FORWARD, forward);
+    size_t relinked = renderer_stats(g->r).programs_linked; /* dropped the frame before */
     render_into(g, p.scene, RENDER_LIGHTING_DEFERRED, deferred);
-    assert_true(renderer_stats(g->r).light_sets >= depth);
-    renderer_set_lighting(g->r, g->lighting);
+    int sets = renderer_stats(g->r).light_sets;
     renderer_keep_programs(g->r, RENDER_PROGRAMS_MAX);
-    int differ = 0, lit = 0;
+    render_into(g, p.scene, RENDER_LIGHTING_FORWARD, kept);
+    render_into(g, p.scene, RENDER_LIGHTING_FORWARD, kept);
+    size_t linked_when_kept = renderer_stats(g->r).programs_linked; /* none: all kept now */
+    renderer_set_lighting(g->r, g->lighting);
+    int differ = 0, evicted_differ = 0, lit = 0;
     for (size_t k = 0; k < sizeof forward; k++) {
         differ += abs(forward[k] - deferred[k]) > 1;
+        evicted_differ += forward[k] != kept[k];
         lit += k % 4 == 1 && forward[k] > 40;
     }
-    printf("  %d channels differ, %d lit pixels\n", differ, lit);
+    /* the plain boxes (row y = -3) at x = 2.5 k - 6.5: 10.35 pixels a unit */
+    int green[DEPTH];
+    for (int k = 0; k < DEPTH; k++) {
+        int px = (int)(W / 2 + (k * 2.5 - 6.5) * 10.35 + 0.5), py = (int)(H / 2 + 3 * 10.35 + 0.5);
+        green[k] = forward[((size_t)(H - 1 - py) * W + (size_t)px) * 4 + 1];
+    }
+    printf("  %d channels differ, %d after dropping programs, %zu programs relinked, %d lit pixels\n", differ,
+           evicted_differ, relinked, lit);
     parsed_free(&p);
     assert_int_equal(differ, 0);
+    assert_int_equal(evicted_differ, 0);
+    assert_true(relinked > 0);
+    assert_int_equal(linked_when_kept, 0);
+    assert_true(sets >= DEPTH);
     assert_true(lit > 200);
+    for (int k = 1; k < DEPTH; k++) {
+        if (green[k] < green[k - 1] + 3)
+            fprintf(stderr, "box %d: green %d, box %d: %d\n", k - 1, green[k - 1], k, green[k]);
+        assert_true(green[k] >= green[k - 1] + 3);
+    }
 }
 
 int main(void)

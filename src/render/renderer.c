@@ -81,15 +81,18 @@ typedef struct {
     GLuint id;
     NameMap locations;     /* name -> location + 2 (0 means not looked up) */
     unsigned frame;        /* the frame its per-frame uniforms were set for */
-    unsigned used;         /* the frame it last drew in */
-    unsigned light_serial; /* the LightList its light uniforms hold */
+    uint64_t used;         /* r->uses when it last drew */
+    uint64_t light_serial; /* the LightList its light uniforms hold */
 } Program;
 
 
 /* The lights of the shapes of one scope of DirectionalLights (4.6.6),
- * sorted by kind, made again when the scope or the frame changes. */
+ * sorted by kind, made again when the scope or the frame changes. A few
+ * are kept: transparent shapes, sorted by depth, alternate between
+ * scopes, and each list made anew is uploaded anew. */
+#define LIGHT_LISTS 8
 typedef struct {
-    unsigned serial; /* new for every list made; 0 is none */
+    uint64_t serial; /* new for every list made; 0 is none */
     unsigned frame;
     const size_t *scope;
     size_t scope_count;
@@ -100,8 +103,9 @@ typedef struct {
 struct Renderer {
     Program *programs[RENDER_PROGRAMS_MAX];
     size_t nprograms, programs_kept; /* renderer_keep_programs */
-    LightList light_list;            /* the last scope's */
-    unsigned light_serial;
+    LightList light_lists[LIGHT_LISTS]; /* the frame's last few scopes' */
+    unsigned next_list;
+    uint64_t light_serial, uses;
     Program background;
     RenderLighting lighting;
     RenderCulling culling;
@@ -178,14 +182,26 @@ Renderer *renderer_new(char *err, size_t errn)
     }
     r->programs_kept = RENDER_PROGRAMS_MAX;
     name_map_init(&r->background.locations);
-    /* the background and a lit variant at once: a broken GL shows here */
+    /* the background and the commonest variant (lit, the headlight) at
+     * once: a broken GL shows here */
     char defines[512];
     static const int headlight[3] = { 1, 0, 0 };
     shader_variant_defines(SHADER_LIT, headlight, defines, sizeof defines);
-    GLuint lit = link_program(defines, shape_vertex_shader, shape_fragment_shader, true, err, errn);
-    glDeleteProgram(lit);
-    r->background.id = lit ? link_program("", background_vertex_shader, background_fragment_shader, false, err, errn)
-                           : 0;
+    Program *lit = calloc(1, sizeof *lit);
+    if (!lit)
+        snprintf(err, errn, "out of memory");
+    GLuint id = lit ? link_program(defines, shape_vertex_shader, shape_fragment_shader, true, err, errn) : 0;
+    if (id) {
+        lit->key = SHADER_LIT;
+        memcpy(lit->lights, headlight, sizeof lit->lights);
+        lit->id = id;
+        name_map_init(&lit->locations);
+        r->programs[r->nprograms++] = lit;
+    } else {
+        free(lit);
+    }
+    r->background.id = id ? link_program("", background_vertex_shader, background_fragment_shader, false, err, errn)
+                          : 0;
     if (!r->background.id) {
         renderer_free(r);
         return NULL;
@@ -483,8 +499,10 @@ static bool image_texture(const Node *t, const char *base, TexturePixels *out, c
         bool ok = image_read_u8(path, &px, &w, &h, &c, err, sizeof err);
         free(path);
         if (!ok || w <= 0 || h <= 0 || c < 1 || c > 4) {
-            if (k == 0)
-                snprintf(why, whyn, "\"%s\": %s", url, ok ? "not a 1 to 4 channel image" : err);
+            if (k == 0 && ok)
+                snprintf(why, whyn, "\"%s\": not a 1 to 4 channel image", url);
+            else if (k == 0)
+                snprintf(why, whyn, "%s", err); /* it names the file */
             free(px);
             continue;
         }
@@ -550,7 +568,7 @@ static GpuTexture *texture_for(Renderer *r, const Node *t, const char *base)
             at = at->owner;
         diag_add(r->warnings, DIAG_WARNING, base ? base : "(world)", at->line, at->col,
                  "ImageTexture: none of its %zu url%s could be read as an image (%s); drawn untextured", urls,
-                 urls == 1 ? "" : "s", why);
+                 urls == 1 ? "" : "s", why[0] ? why : "out of memory");
     }
     GpuTexture *g = &r->textures[r->ntextures++];
     g->texture = t;
@@ -661,11 +679,14 @@ static bool is_directional(const LightItem *li) { return strcmp(li->node->type->
  * sorted by kind, in that order within a kind (shaders.c). */
 static const LightList *lights_of(Renderer *r, const Frame *f, const DrawItem *d)
 {
-    LightList *l = &r->light_list;
     const size_t *scope = f->scope_ids + d->scope_first;
-    if (l->serial && l->frame == r->frame && l->scope_count == d->scope_count &&
-        (d->scope_count == 0 || memcmp(scope, l->scope, d->scope_count * sizeof *scope) == 0))
-        return l;
+    for (int k = 0; k < LIGHT_LISTS; k++) {
+        const LightList *l = &r->light_lists[k];
+        if (l->serial && l->frame == r->frame && l->scope_count == d->scope_count &&
+            (d->scope_count == 0 || memcmp(scope, l->scope, d->scope_count * sizeof *scope) == 0))
+            return l;
+    }
+    LightList *l = &r->light_lists[r->next_list++ % LIGHT_LISTS];
     Light found[SHADER_MAX_LIGHTS];
     int n = 0;
     if (renderer_headlight_on(f))
@@ -689,7 +710,7 @@ static const LightList *lights_of(Renderer *r, const Frame *f, const DrawItem *d
                 l->count[kind]++;
             }
     }
-    l->serial = ++r->light_serial ? r->light_serial : ++r->light_serial;
+    l->serial = ++r->light_serial; /* 64 bits: never wraps */
     l->frame = r->frame;
     l->scope = scope;
     l->scope_count = d->scope_count;
@@ -759,6 +780,7 @@ static Program *use_program(Renderer *r, unsigned key, bool light_pass, const in
             free(p);
             return NULL;
         }
+        r->stats.programs_linked++;
         p->key = key;
         p->light_pass = light_pass;
         memcpy(p->lights, lights, sizeof p->lights);
@@ -774,7 +796,7 @@ static Program *use_program(Renderer *r, unsigned key, bool light_pass, const in
         r->programs[r->nprograms++] = p;
     }
     glUseProgram(p->id);
-    p->used = r->frame;
+    p->used = ++r->uses;
     if (p->frame != r->frame) {
         p->frame = r->frame;
         glUniformMatrix4fv(loc(p, "u_view_projection"), 1, GL_FALSE, vp);

@@ -39,7 +39,8 @@ void renderer_set_culling(Renderer *r, RenderCulling how);
 
 /* Where the renderer reports what it cannot draw as the world says (an
  * ImageTexture none of whose URLs reads): each once, as a warning; NULL
- * (the default) keeps none. */
+ * (the default) keeps none. Set it before the first frame: what was
+ * tried without it is not reported later. */
 void renderer_report_to(Renderer *r, DiagList *warnings);
 
 /* Shader programs are linked per variant and per number of lights of
@@ -49,10 +50,12 @@ void renderer_report_to(Renderer *r, DiagList *warnings);
 void renderer_keep_programs(Renderer *r, size_t n);
 
 /* What the last frame did: sets of lights of its deferred pass (0: all
- * forward), triangles given to GL and triangles culled before. */
+ * forward), triangles given to GL and triangles culled before, programs
+ * it had to link. */
 typedef struct {
     int light_sets;
     size_t triangles_drawn, triangles_culled;
+    size_t programs_linked;
 } RenderStats;
 RenderStats renderer_stats(const Renderer *r);
 
