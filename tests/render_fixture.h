@@ -6,6 +6,7 @@
 #define VRML_RENDER_FIXTURE_H
 
 #include "../src/render/context.h"
+#include "../src/render/gl.h"
 #include "../src/render/renderer.h"
 
 #include <stdio.h>
@@ -36,6 +37,33 @@ static int teardown(void **state)
     renderer_free(g->r);
     offscreen_free(g->ctx);
     return 0;
+}
+
+/* Parses a world for a test (test_util.h) and makes the renderer forget
+ * the last one (renderer_reset: its caches are keyed by node). */
+static void parse_scene(Gpu *g, Parsed *p, const char *text)
+{
+    parsed_text(p, text);
+    if (!p->scene)
+        diag_print(&p->diags, stderr);
+    assert_non_null(p->scene);
+    renderer_reset(g->r);
+}
+
+/* Draws the scene's frame (its first bindables, no World) and waits for
+ * it: the RGBA pixels, rows bottom to top. */
+static const unsigned char *draw_scene(Gpu *g, const Scene *scene)
+{
+    Frame f;
+    char err[512];
+    assert_true(frame_collect(scene, NULL, &f));
+    bool ok = renderer_draw(g->r, &f, W, H, err, sizeof err);
+    if (!ok)
+        fprintf(stderr, "%s\n", err);
+    assert_true(ok);
+    glFinish();
+    frame_free(&f);
+    return offscreen_pixels(g->ctx);
 }
 
 static int setup_lighting(void **state, RenderLighting how)

@@ -62,20 +62,11 @@ static void reference_at(const Surface *s, const Light *lights, int n, const Fog
 static void compare(Gpu *g, const char *text, const Surface *s, const Light *lights, int n, const Fog *fog)
 {
     Parsed p;
-    parsed_text(&p, text);
-    if (!p.scene)
-        diag_print(&p.diags, stderr);
-    assert_non_null(p.scene);
-    renderer_reset(g->r); /* a new scene */
-    Frame f;
-    char err[512];
-    assert_true(frame_collect(p.scene, NULL, &f));
-    assert_true(renderer_draw(g->r, &f, W, H, err, sizeof err));
-    glFinish();
+    parse_scene(g, &p, text);
+    const unsigned char *px = draw_scene(g, p.scene);
     /* the group's lighting was the one used */
     if (n > 0)
         assert_int_equal(renderer_stats(g->r).light_sets > 0, g->lighting == RENDER_LIGHTING_DEFERRED);
-    const unsigned char *px = offscreen_pixels(g->ctx);
     int bad = 0, band = 0;
     double worst = 0.0;
     for (int y = 0; y < H; y++)
@@ -107,7 +98,6 @@ static void compare(Gpu *g, const char *text, const Surface *s, const Light *lig
             band += jumps;
         }
     printf("  worst difference %.2f/255, %d pixels in discontinuity bands\n", worst * 255.0, band);
-    frame_free(&f);
     parsed_free(&p);
     assert_int_equal(bad, 0);
     assert_true(band < W * H / 25);
@@ -371,17 +361,8 @@ static void test_shininess_zero(void **state)
 
 static void render_into(Gpu *g, const Scene *scene, RenderLighting how, unsigned char *out)
 {
-    Frame f;
-    char err[512];
-    assert_true(frame_collect(scene, NULL, &f));
     renderer_set_lighting(g->r, how);
-    bool ok = renderer_draw(g->r, &f, W, H, err, sizeof err);
-    if (!ok)
-        fprintf(stderr, "%s\n", err);
-    assert_true(ok);
-    glFinish();
-    memcpy(out, offscreen_pixels(g->ctx), (size_t)W * H * 4);
-    frame_free(&f);
+    memcpy(out, draw_scene(g, scene), (size_t)W * H * 4);
 }
 
 /* Deferred lighting lights the same values as the forward shader: the
@@ -393,7 +374,7 @@ static void test_deferred_equals_forward(void **state)
 {
     Gpu *g = *state;
     Parsed p;
-    parsed_text(&p, "#VRML V2.0 utf8\nViewpoint { position 0 0 6 }\n"
+    parse_scene(g, &p, "#VRML V2.0 utf8\nViewpoint { position 0 0 6 }\n"
                     "Fog { color 0.3 0.3 0.4 visibilityRange 14 }\n"
                     "PointLight { location 1 1 2 attenuation 0.5 0.3 0 color 1 0.8 0.6 }\n"
                     "SpotLight { location -1 0 3 direction 0.2 0 -1 beamWidth 0.2 cutOffAngle 0.5 }\n"
@@ -415,8 +396,6 @@ static void test_deferred_equals_forward(void **state)
                     "  material Material { diffuseColor 0.9 0.9 0.9 transparency 0.5 } } geometry Sphere { radius 0.5 } } }\n"
                     "Shape { appearance Appearance { material Material { emissiveColor 1 1 0 } }\n"
                     "  geometry IndexedLineSet { coord Coordinate { point [ -3 0 1, 3 0 1 ] } coordIndex [ 0 1 ] } }\n");
-    assert_non_null(p.scene);
-    renderer_reset(g->r);
     static unsigned char forward[W * H * 4], deferred[W * H * 4];
     render_into(g, p.scene, RENDER_LIGHTING_FORWARD, forward);
     assert_int_equal(renderer_stats(g->r).light_sets, 0);
@@ -493,10 +472,8 @@ static void test_culling_keeps_pixels(void **state)
     for (int o = 0; o < 2; o++) {
         char *text = culling_world(offsets[o]);
         Parsed p;
-        parsed_text(&p, text);
+        parse_scene(g, &p, text);
         free(text);
-        assert_non_null(p.scene);
-        renderer_reset(g->r);
         static unsigned char all[W * H * 4], none[W * H * 4];
         renderer_set_culling(g->r, RENDER_CULLING_ALL);
         render_into(g, p.scene, g->lighting, all);
@@ -567,10 +544,8 @@ static void test_culling_random_triangles(void **state)
     len += (size_t)snprintf(text + len, cap - len, "] } } }\n");
     assert_true(len < cap);
     Parsed p;
-    parsed_text(&p, text);
+    parse_scene(g, &p, text);
     free(text);
-    assert_non_null(p.scene);
-    renderer_reset(g->r);
     static unsigned char all[W * H * 4], none[W * H * 4];
     renderer_set_culling(g->r, RENDER_CULLING_ALL);
     render_into(g, p.scene, g->lighting, all);
@@ -622,9 +597,7 @@ static void test_many_batches_and_textures(void **state)
              "  material Material { transparency 0.5 }\n"
              "  texture PixelTexture { image 1 1 3 0x0000ff } } geometry Box { size 3 3 0.1 } } }\n");
     Parsed p;
-    parsed_text(&p, text);
-    assert_non_null(p.scene);
-    renderer_reset(g->r);
+    parse_scene(g, &p, text);
     static unsigned char forward[W * H * 4], deferred[W * H * 4];
     for (int frame = 0; frame < 2; frame++) {
         render_into(g, p.scene, RENDER_LIGHTING_FORWARD, forward);
@@ -673,11 +646,7 @@ static void test_many_light_counts(void **state)
         len += (size_t)snprintf(text + len, sizeof text - len, "] }\n");
     assert_true(len < sizeof text);
     Parsed p;
-    parsed_text(&p, text);
-    if (!p.scene)
-        diag_print(&p.diags, stderr);
-    assert_non_null(p.scene);
-    renderer_reset(g->r);
+    parse_scene(g, &p, text);
     static unsigned char kept[W * H * 4], forward[W * H * 4], deferred[W * H * 4];
     render_into(g, p.scene, RENDER_LIGHTING_FORWARD, kept); /* all programs kept */
     renderer_keep_programs(g->r, 8);

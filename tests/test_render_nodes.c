@@ -25,19 +25,8 @@
 static void pixel(Gpu *g, const char *text, int x, int y, unsigned char rgb[3])
 {
     Parsed p;
-    parsed_text(&p, text);
-    if (!p.scene)
-        diag_print(&p.diags, stderr);
-    assert_non_null(p.scene);
-    renderer_reset(g->r); /* a new scene */
-    Frame f;
-    char err[256];
-    assert_true(frame_collect(p.scene, NULL, &f));
-    assert_true(renderer_draw(g->r, &f, W, H, err, sizeof err));
-    glFinish();
-    const unsigned char *px = offscreen_pixels(g->ctx) + ((size_t)(H - 1 - y) * W + (size_t)x) * 4;
-    memcpy(rgb, px, 3);
-    frame_free(&f);
+    parse_scene(g, &p, text);
+    memcpy(rgb, draw_scene(g, p.scene) + ((size_t)(H - 1 - y) * W + (size_t)x) * 4, 3);
     parsed_free(&p);
 }
 
@@ -131,7 +120,7 @@ static void test_unreadable_texture_warns(void **state)
 {
     Gpu *g = *state;
     Parsed p;
-    parsed_text(&p, "#VRML V2.0 utf8\nViewpoint { position 0 0 3 }\nNavigationInfo { headlight FALSE }\n"
+    parse_scene(g, &p, "#VRML V2.0 utf8\nViewpoint { position 0 0 3 }\nNavigationInfo { headlight FALSE }\n"
                     "PROTO Tex [] { ImageTexture { url \"inside-proto.png\" } }\n"
                     "Shape { appearance Appearance { material Material { emissiveColor 0 1 0 }\n"
                     "  texture ImageTexture { url [ \"no-such-file.png\" \"nor-this.jpg\" ] } }\n"
@@ -139,20 +128,12 @@ static void test_unreadable_texture_warns(void **state)
                     "    coordIndex [ 0 1 2 3 ] } }\n"
                     "Transform { translation 5 0 0 children Shape { appearance Appearance { texture Tex { } }\n"
                     "  geometry Box { } } }\n");
-    assert_non_null(p.scene);
-    renderer_reset(g->r);
     DiagList warnings;
     diag_init(&warnings);
     renderer_report_to(g->r, &warnings);
-    char err[256];
-    for (int frame = 0; frame < 2; frame++) {
-        Frame f;
-        assert_true(frame_collect(p.scene, NULL, &f));
-        assert_true(renderer_draw(g->r, &f, W, H, err, sizeof err));
-        frame_free(&f);
-    }
-    glFinish();
-    const unsigned char *px = offscreen_pixels(g->ctx) + ((size_t)(H / 2) * W + W / 2) * 4;
+    const unsigned char *px = NULL;
+    for (int frame = 0; frame < 2; frame++)
+        px = draw_scene(g, p.scene) + ((size_t)(H / 2) * W + W / 2) * 4;
     renderer_report_to(g->r, NULL);
     diag_print(&warnings, stdout);
     assert_int_equal(warnings.count, 2);
@@ -161,6 +142,51 @@ static void test_unreadable_texture_warns(void **state)
     assert_true(warnings.items[1].line == 9 && strstr(warnings.items[1].message, "inside-proto.png"));
     assert_true(px[0] < 3 && px[1] > 252 && px[2] < 3); /* the emissive green, untextured */
     diag_free(&warnings);
+    parsed_free(&p);
+}
+
+/* A texture whose image changes is made again in its place, so the
+ * others keep theirs: three boxes, the middle one's texture changed in
+ * one frame and the right one's in the next (had a changed texture
+ * moved to the end, the middle box would show the right one's). */
+static void set_texel(const Scene *s, size_t statement, uint32_t rgb)
+{
+    const Node *t = ((Node **)field_of(top_node(s, statement), "children")->u.mf.data)[0];
+    t = field_of(field_of(t, "appearance")->u.node, "texture")->u.node;
+    ((Value *)field_of(t, "image"))->u.img.pixels[0] = rgb;
+    ((Node *)t)->changes++;
+}
+
+static void expect_texels(const unsigned char *px, const uint32_t rgb[3])
+{
+    for (int k = 0; k < 3; k++) {
+        const unsigned char *c = px + ((size_t)(H / 2) * W + (size_t)(W / 2 + (k - 1) * W / 4)) * 4;
+        assert_true(c[0] == (rgb[k] >> 16 & 255) && c[1] == (rgb[k] >> 8 & 255) && c[2] == (rgb[k] & 255));
+    }
+}
+
+static void test_texture_changes(void **state)
+{
+    Gpu *g = *state;
+    Parsed p;
+    char text[2048] = "#VRML V2.0 utf8\nViewpoint { position 0 0 3 }\n";
+    uint32_t rgb[3] = { 0xff0000, 0x00ff00, 0x0000ff };
+    for (int k = 0; k < 3; k++) {
+        char shape[300];
+        snprintf(shape, sizeof shape,
+                 "Transform { translation %g 0 0 children Shape { appearance Appearance {\n"
+                 "  texture PixelTexture { image 1 1 3 0x%06x } } geometry Box { size 0.5 0.5 0.5 } } }\n",
+                 (k - 1) * 0.6, (unsigned)rgb[k]);
+        strcat(text, shape);
+    }
+    parse_scene(g, &p, text);
+    expect_texels(draw_scene(g, p.scene), rgb);
+    rgb[1] = 0xffff00;
+    set_texel(p.scene, 2, rgb[1]);
+    expect_texels(draw_scene(g, p.scene), rgb);
+    rgb[2] = 0x00ffff;
+    set_texel(p.scene, 3, rgb[2]);
+    expect_texels(draw_scene(g, p.scene), rgb);
     parsed_free(&p);
 }
 
@@ -316,22 +342,18 @@ static void test_image_texture(void **state)
     p.scene = vrml_parse_file(&p.reg, world, &p.diags);
     assert_non_null(p.scene);
     renderer_reset(g->r);
-    Frame fr;
-    assert_true(frame_collect(p.scene, NULL, &fr));
-    assert_true(renderer_draw(g->r, &fr, W, H, err, sizeof err));
-    glFinish();
+    const unsigned char *image = draw_scene(g, p.scene);
     /* the quad spans 2 / (2 * 2.5 tan(fov/2)) of the height: quarter
      * centres at +-0.5 in x and y */
     double th = tan(0.785398 / 2), tw = th * W / H;
     for (int q = 0; q < 4; q++) {
         double x = (q & 1) ? 0.5 : -0.5, y = (q & 2) ? -0.5 : 0.5;
         int px = (int)((x / (2.5 * tw) + 1) / 2 * W), py = (int)((1 - y / (2.5 * th)) / 2 * H);
-        const unsigned char *c = offscreen_pixels(g->ctx) + ((size_t)(H - 1 - py) * W + (size_t)px) * 4;
+        const unsigned char *c = image + ((size_t)(H - 1 - py) * W + (size_t)px) * 4;
         if (memcmp(c, quarter[q], 3) != 0)
             fprintf(stderr, "quarter %d at %d,%d: %u %u %u\n", q, px, py, c[0], c[1], c[2]);
         assert_memory_equal(c, quarter[q], 3);
     }
-    frame_free(&fr);
     parsed_free(&p);
     unlink(png);
     unlink(world);
@@ -354,6 +376,7 @@ int main(void)
         cmocka_unit_test(test_image_texture),
         cmocka_unit_test(test_background_after_mirrored_shape),
         cmocka_unit_test(test_unreadable_texture_warns),
+        cmocka_unit_test(test_texture_changes),
     };
     return run_both_ways(tests);
 }

@@ -94,8 +94,7 @@ typedef struct {
 typedef struct {
     uint64_t serial; /* new for every list made; 0 is none */
     unsigned frame;
-    const size_t *scope;
-    size_t scope_count;
+    const DrawItem *shape; /* one of the scope's, in that frame */
     Light lights[SHADER_MAX_LIGHTS];
     int count[3];    /* by LightKind */
 } LightList;
@@ -537,17 +536,18 @@ static GpuTexture *texture_for(Renderer *r, const Node *t, const char *base)
     if (!pixel && strcmp(t->type->name, "ImageTexture") != 0)
         return NULL; /* MovieTexture: the texture issue */
     uint32_t sig = t->changes;
-    for (size_t k = 0; k < r->ntextures; k++)
+    GpuTexture *g = NULL;
+    for (size_t k = 0; k < r->ntextures && !g; k++)
         if (r->textures[k].texture == t) {
             if (r->textures[k].signature == sig) {
                 r->textures[k].used = true;
                 return r->textures[k].components ? &r->textures[k] : NULL;
             }
-            glDeleteTextures(1, &r->textures[k].id);
-            r->textures[k] = r->textures[--r->ntextures];
-            break;
+            /* changed: made again in its slot, so indices stay */
+            g = &r->textures[k];
+            glDeleteTextures(1, &g->id);
         }
-    if (r->ntextures == r->textures_cap) {
+    if (!g && r->ntextures == r->textures_cap) {
         size_t cap = r->textures_cap ? r->textures_cap * 2 : 16;
         GpuTexture *a = realloc(r->textures, cap * sizeof *a);
         if (!a)
@@ -555,6 +555,8 @@ static GpuTexture *texture_for(Renderer *r, const Node *t, const char *base)
         r->textures = a;
         r->textures_cap = cap;
     }
+    if (!g)
+        g = &r->textures[r->ntextures++];
     TexturePixels tp = { NULL, 0, 0, 0 };
     char why[512] = "";
     bool ok = pixel ? pixel_texture(t, &tp) : image_texture(t, base, &tp, why, sizeof why);
@@ -570,7 +572,6 @@ static GpuTexture *texture_for(Renderer *r, const Node *t, const char *base)
                  "ImageTexture: none of its %zu url%s could be read as an image (%s); drawn untextured", urls,
                  urls == 1 ? "" : "s", why[0] ? why : "out of memory");
     }
-    GpuTexture *g = &r->textures[r->ntextures++];
     g->texture = t;
     g->signature = sig;
     g->used = true;
@@ -672,18 +673,25 @@ static void upload_light(Program *p, int k, const Light *l)
     glUniformMatrix4fv(loc(p, name), 1, GL_FALSE, m);
 }
 
-static bool is_directional(const LightItem *li) { return strcmp(li->node->type->name, "DirectionalLight") == 0; }
+static bool is_directional(const LightItem *li) { return li->node->type->standard == STANDARD_DirectionalLight; }
+
+/* Whether two shapes of a frame have the same DirectionalLights in scope
+ * (4.6.6), so the same lights. */
+static bool same_scope(const Frame *f, const DrawItem *a, const DrawItem *b)
+{
+    return a->scope_count == b->scope_count &&
+           (a->scope_count == 0 || memcmp(f->scope_ids + a->scope_first, f->scope_ids + b->scope_first,
+                                          a->scope_count * sizeof *f->scope_ids) == 0);
+}
 
 /* The lights of a shape: the headlight, the DirectionalLights in its
  * scope, every Point and SpotLight (their radius is tested per pixel);
  * sorted by kind, in that order within a kind (shaders.c). */
 static const LightList *lights_of(Renderer *r, const Frame *f, const DrawItem *d)
 {
-    const size_t *scope = f->scope_ids + d->scope_first;
     for (int k = 0; k < LIGHT_LISTS; k++) {
         const LightList *l = &r->light_lists[k];
-        if (l->serial && l->frame == r->frame && l->scope_count == d->scope_count &&
-            (d->scope_count == 0 || memcmp(scope, l->scope, d->scope_count * sizeof *scope) == 0))
+        if (l->serial && l->frame == r->frame && same_scope(f, l->shape, d))
             return l;
     }
     LightList *l = &r->light_lists[r->next_list++ % LIGHT_LISTS];
@@ -712,8 +720,7 @@ static const LightList *lights_of(Renderer *r, const Frame *f, const DrawItem *d
     }
     l->serial = ++r->light_serial; /* 64 bits: never wraps */
     l->frame = r->frame;
-    l->scope = scope;
-    l->scope_count = d->scope_count;
+    l->shape = d;
     return l;
 }
 
@@ -808,12 +815,17 @@ static Program *use_program(Renderer *r, unsigned key, bool light_pass, const in
     return p;
 }
 
+/* Batches and textures are held by index: their arrays may move while a
+ * frame's draw calls are made. */
+#define NO_INDEX SIZE_MAX
+
 typedef struct {
     const DrawItem *item;
     GpuMesh *mesh;
     double depth;      /* view-space distance of the bbox centre */
     size_t order;      /* scene order, the tie-break */
     bool transparent;
+    size_t texture;    /* in r->textures, or NO_INDEX */
 } Draw;
 
 /* Opaque shapes in scene order, then transparent ones farthest first; a
@@ -830,29 +842,32 @@ static int back_to_front(const void *a, const void *b)
 
 /* Whether a shape blends: a Material transparency, or a texture with
  * alpha (Tables 2-5 and 2-6). */
-static bool blends(Renderer *r, const DrawItem *d, const char *base)
+static bool blends(Renderer *r, const DrawItem *d, const char *base, size_t *texture)
 {
+    *texture = NO_INDEX;
     if (!d->appearance)
         return false;
     const Node *mat = typed_node(d->appearance, WF_material, STANDARD_Material);
     const Node *tex = field_node(d->appearance, WF_texture);
     const GpuTexture *gt = tex ? texture_for(r, tex, base) : NULL;
+    if (gt)
+        *texture = (size_t)(gt - r->textures);
     return (mat && node_known(mat, WF_transparency)->u.f > 0.0f) || (gt && (gt->components == 2 || gt->components == 4));
 }
 
 /* The variant a shape is drawn with (shaders.h), and its texture. */
-static unsigned shape_key(Renderer *r, const DrawItem *d, const GpuMesh *m, const char *base, GpuTexture **gt)
+static unsigned shape_key(const Renderer *r, const DrawItem *d, const GpuMesh *m, size_t *texture)
 {
     bool lines = m->primitive != MESH_TRIANGLES;
     const Node *material = d->appearance ? typed_node(d->appearance, WF_material, STANDARD_Material) : NULL;
-    const Node *texture = d->appearance ? field_node(d->appearance, WF_texture) : NULL;
-    *gt = texture && !lines ? texture_for(r, texture, base) : NULL;
+    if (lines)
+        *texture = NO_INDEX; /* 6.24, 6.36: lines and points are not textured */
     unsigned key = (unsigned)r->fog.kind << SHADER_FOG_SHIFT;
     if (material && !lines)
         key |= SHADER_LIT;
     if (m->has_colors)
         key |= SHADER_VERTEX_COLOR;
-    if (*gt)
+    if (*texture != NO_INDEX)
         key |= SHADER_TEXTURED;
     return key;
 }
@@ -967,13 +982,9 @@ static bool batchable(const Draw *d)
 /* Draws that can share one batch: the same culling, winding and lights. */
 static bool same_batch(const Frame *f, const Draw *a, const Draw *b)
 {
-    if (a->mesh->solid != b->mesh->solid ||
-        (mat4_det3(&a->item->model) < 0.0) != (mat4_det3(&b->item->model) < 0.0) ||
-        a->item->scope_count != b->item->scope_count)
-        return false;
-    return a->item->scope_count == 0 ||
-           memcmp(f->scope_ids + a->item->scope_first, f->scope_ids + b->item->scope_first,
-                  a->item->scope_count * sizeof *f->scope_ids) == 0;
+    return a->mesh->solid == b->mesh->solid &&
+           (mat4_det3(&a->item->model) < 0.0) == (mat4_det3(&b->item->model) < 0.0) &&
+           same_scope(f, a->item, b->item);
 }
 
 static void batch_part(const Draw *d, BatchPart *b)
@@ -1061,11 +1072,7 @@ static GpuBatch *batch_for(Renderer *r, const Draw *draws, size_t n)
     return b;
 }
 
-/* One draw call: a shape, or a batch of draws[first .. first + count).
- * Batches and textures by index: their arrays may move while a frame's
- * draw calls are made. */
-#define NO_INDEX SIZE_MAX
-typedef struct {
+/* One draw call: a shape, or a batch of draws[first .. first + count). */typedef struct {
     size_t first, count;
     size_t batch, texture; /* in r->batches, r->textures, or NO_INDEX */
     unsigned key;          /* its forward variant (shaders.h) */
@@ -1088,9 +1095,7 @@ static int assign_light_sets(const Frame *f, const Draw *draws, Drawable *drs, s
         int set = 0;
         for (int j = 0; j < nsets && !set; j++) {
             int c = (last + j) % nsets; /* neighbours mostly share theirs */
-            if (sets[c]->scope_count == d->scope_count &&
-                (d->scope_count == 0 || memcmp(f->scope_ids + sets[c]->scope_first, f->scope_ids + d->scope_first,
-                                               d->scope_count * sizeof *f->scope_ids) == 0))
+            if (same_scope(f, sets[c], d))
                 set = c + 1;
         }
         if (!set && nsets < GBUFFER_MAX_SETS) {
@@ -1296,7 +1301,7 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
         GpuMesh *m = mesh_for(r, f->items[k].geometry);
         if (m && m->index_count > 0) {
             slots[n] = (size_t)(m - r->meshes);
-            draws[n++] = (Draw){ &f->items[k], NULL, 0.0, 0, false };
+            draws[n++] = (Draw){ &f->items[k], NULL, 0.0, 0, false, NO_INDEX };
         }
     }
     for (size_t k = 0; k < n; k++)
@@ -1321,7 +1326,7 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
     if (!(r->fog.visibility_range > 0.0))
         r->fog.kind = FOG_NONE; /* Table 2-8: no fog */
     for (size_t k = 0; k < n; k++) {
-        draws[k].transparent = blends(r, draws[k].item, f->base_url);
+        draws[k].transparent = blends(r, draws[k].item, f->base_url, &draws[k].texture);
         draws[k].order = k;
         const GpuMesh *m = draws[k].mesh;
         double c[3] = { (m->bbox_min[0] + m->bbox_max[0]) / 2, (m->bbox_min[1] + m->bbox_max[1]) / 2,
@@ -1352,12 +1357,11 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
         memset(dr, 0, sizeof *dr);
         dr->first = k;
         GpuBatch *batch = run >= 2 ? batch_for(r, draws + k, run) : NULL;
-        GpuTexture *texture = NULL;
         dr->batch = batch ? (size_t)(batch - r->batches) : NO_INDEX;
         dr->count = batch ? run : 1;
+        dr->texture = draws[k].texture;
         dr->key = batch ? SHADER_LIT | SHADER_BATCHED | (unsigned)r->fog.kind << SHADER_FOG_SHIFT
-                        : shape_key(r, draws[k].item, m, f->base_url, &texture);
-        dr->texture = texture ? (size_t)(texture - r->textures) : NO_INDEX;
+                        : shape_key(r, draws[k].item, m, &dr->texture);
         dr->transparent = draws[k].transparent;
         if ((dr->key & SHADER_LIT) && !dr->transparent)
             deferrable += batch ? (size_t)batch->index_count / 3 : (size_t)m->index_count / 3;
