@@ -15,24 +15,14 @@
 #include "../src/core/parser.h"
 #include "../src/events/world.h"
 #include "../src/nodes/catalog.h"
+#include "bench_clock.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
-static double seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
+static double seconds(void) { return clock_seconds(CLOCK_MONOTONIC); }
 
 static char *sensors_world(size_t *len)
 {
@@ -121,8 +111,7 @@ int main(int argc, char **argv)
         unsigned long long events = 0;
         for (int r = 0; r < runs; r++)
             times[r] = run(&reg, text, len, ticks, world == 1, &events);
-        qsort(times, (size_t)runs, sizeof times[0], cmp_double);
-        double med = times[runs / 2];
+        double med = median_of(times, runs);
         printf("%s, %d ticks, median of %d runs:\n", names[world], ticks, runs);
         printf("  %.3f ms per tick, %.0f events per tick, %.2f million routed events/s\n",
                med * 1e3 / ticks, (double)events / ticks, (double)events / med / 1e6);

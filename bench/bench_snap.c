@@ -15,6 +15,7 @@
 #include "../src/core/parser.h"
 #include "../src/events/world.h"
 #include "../src/nodes/catalog.h"
+#include "bench_clock.h"
 #include "../src/render/context.h"
 #include "../src/render/gl.h"
 #include "../src/render/renderer.h"
@@ -29,18 +30,7 @@
 #define W 640
 #define H 480
 
-static double seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
+static double seconds(void) { return clock_seconds(CLOCK_MONOTONIC); }
 
 static char *big_mesh_world(size_t *len)
 {
@@ -128,11 +118,10 @@ static void run(const Registry *reg, const char *name, const char *text, size_t 
         }
     }
     fclose(jsonl);
-    qsort(ft, (size_t)frames, sizeof *ft, cmp_double);
-    qsort(st, (size_t)frames, sizeof *st, cmp_double);
+    double frame = median_of(ft, frames), snapshot = median_of(st, frames);
     static const char *const ways[] = { "auto", "forward", "deferred" };
     printf("%s, %s lighting: median frame %.1f ms (%.1f fps), median full snapshot %.1f ms, of %d frames\n", name,
-           ways[how], ft[frames / 2] * 1e3, 1.0 / ft[frames / 2], st[frames / 2] * 1e3, frames);
+           ways[how], frame * 1e3, 1.0 / frame, snapshot * 1e3, frames);
     free(ft);
     free(st);
     free(rgb);
