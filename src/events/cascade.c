@@ -208,6 +208,32 @@ void world_tick(World *w)
     }
     /* 3-4. time-dependent nodes in creation order; each eventOut they
      *      emit runs its cascade before the next */
+    w->in_tick = true;
     for (size_t k = 0; k < w->ntimed; k++)
         w->timed[k]->type->behaviour->tick(w, w->timed[k], now);
+    /* then those a later cascade started (4.6.9), in the order asked;
+     * their events may start more */
+    for (size_t k = 0; k < w->nagain; k++)
+        w->again[k]->type->behaviour->tick(w, w->again[k], now);
+    w->nagain = 0;
+    w->in_tick = false;
+}
+
+void world_tick_again(World *w, Node *n)
+{
+    const NodeBehaviour *b = n->type->behaviour;
+    if (!w->in_tick || !b || !b->tick)
+        return;
+    for (size_t k = 0; k < w->nagain; k++)
+        if (w->again[k] == n)
+            return;
+    if (w->nagain == w->again_cap) {
+        size_t cap = w->again_cap ? w->again_cap * 2 : 8;
+        Node **a = realloc(w->again, cap * sizeof *a);
+        if (!a)
+            return;
+        w->again = a;
+        w->again_cap = cap;
+    }
+    w->again[w->nagain++] = n;
 }

@@ -177,6 +177,7 @@ void world_free(World *w)
     for (int k = 0; k < 4; k++)
         free(w->bind[k].nodes);
     free(w->queue);
+    free(w->again);
     free(w->pending);
     free(w->rt);
     free(w->timed);

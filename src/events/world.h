@@ -8,6 +8,8 @@
  *   3. each time-dependent node, in creation order, generates its events;
  *   4. every event starts a cascade that runs breadth-first along the
  *      routes, in the order the routes were made (file order);
+ *   then the time-dependent nodes started by a cascade after their own
+ *   evaluation (world_tick_again) are evaluated again, as in 3-4;
  *   (5. Scripts' eventsProcessed, with the Script issue.)
  * Each eventOut a node emits on its own starts a cascade of its own; all
  * carry the frame's timestamp. 4.10.4: within one timestamp no eventOut
@@ -62,6 +64,11 @@ double world_now(const World *w);
 void world_emit(World *w, Node *n, int field, const Value *v);
 /* For behaviours: set an exposedField's value and emit field_changed. */
 void world_set_field(World *w, Node *n, int field, const Value *v);
+/* For behaviours: evaluate time-dependent node n (its tick hook) once
+ * more at the end of this frame, with this frame's time: it was started
+ * by a cascade after its own evaluation (4.6.9). Nodes asked for run in
+ * the order asked, each once a frame; outside a frame it does nothing. */
+void world_tick_again(World *w, Node *n);
 /* Per-node state for behaviours (NULL until set). */
 void *world_state(World *w, const Node *n);
 void world_set_state(World *w, const Node *n, void *state);

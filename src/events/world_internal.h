@@ -67,6 +67,9 @@ struct World {
     double now;
     bool started;
     FILE *trace;
+    Node **again;            /* world_tick_again, in the order asked */
+    size_t nagain, again_cap;
+    bool in_tick;
     Pending *pending;        /* world_send, in time then arrival order */
     size_t npending, pending_cap;
     NameMap labels;          /* label -> node (built on first find) */

@@ -1,20 +1,27 @@
 /* TimeSensor (6.50) and the time-dependent node rules (4.6.9).
  *
- * Sampled at frames. A sensor becomes due when the clock reaches its
- * startTime (a tick at or after it, the tick before it being earlier),
- * and stays due until it finishes. At load only a looping sensor that is
- * running is due: 4.6.9 makes a node with default values inactive after
- * reading, and a non-looping sensor whose startTime is the load time or
- * earlier counts as finished, as it would in a browser whose clock is far
- * past such times. An enabled due sensor is active while it is running at
- * `now` (now >= startTime, before a stopTime > startTime, and looping or
- * within the first cycle); enabled FALSE stops it, TRUE lets it run on
- * within its cycle. An active one emits, each as its own cascade and in this
- * order: isActive TRUE (on becoming active), cycleTime (at activation and
- * when a new cycle begins), fraction_changed, time; then isActive FALSE
- * when it stops. Its final fraction_changed and time are evaluated at the
- * end time (the cycle's end or stopTime, whichever is less), not at the
- * tick that found it. */
+ * Sampled at frames. A sensor becomes due when the clock reaches a
+ * startTime it was given (by an event, or in the file for a start later
+ * than the load), and stays due until it finishes. At load only a looping
+ * sensor that is running is due: 4.6.9 makes a node with default values
+ * inactive after reading, and a non-looping sensor whose startTime is the
+ * load time or earlier counts as finished, as it would in a browser whose
+ * clock is far past such times. A startTime at or before `now` that
+ * arrives while inactive makes it due at once (4.6.9: active when now >=
+ * startTime): TimeSensor.cycleTime or TouchSensor.touchTime routed to
+ * set_startTime starts it in the same timestamp. If the cascade that
+ * brings it comes after the sensor's own evaluation in this tick, the
+ * world evaluates it again at the end of the tick (world_tick_again).
+ *
+ * An enabled due sensor is active while it is running at `now` (now >=
+ * startTime, before a stopTime > startTime, and looping or within the
+ * first cycle); enabled FALSE stops it, TRUE lets it run on within its
+ * cycle. An active one emits, each as its own cascade and in this order:
+ * isActive TRUE (on becoming active), cycleTime (at activation and when a
+ * new cycle begins), fraction_changed, time; then isActive FALSE when it
+ * stops. Its final fraction_changed and time are evaluated at the end
+ * time (the cycle's end or stopTime, whichever is less), not at the tick
+ * that found it. */
 #include "behaviours.h"
 
 #include <math.h>
@@ -25,6 +32,7 @@ typedef struct {
     int cycle_time, fraction_changed, is_active, time;
     bool active;
     bool due;           /* startTime reached, not finished (see above) */
+    bool start_given;   /* a startTime to wait for (an event, a later one) */
     bool ticked;        /* a tick has happened: last_tick is set */
     double last_tick;
     bool stopped;       /* it stopped at stopped_at (isActive FALSE sent) */
@@ -133,10 +141,17 @@ static void ts_tick(World *w, Node *n, double now)
     if (!s)
         return;
     double start = fv(n, s->start_time);
-    if (!s->ticked)
+    if (s->active && s->ticked && s->last_tick == now)
+        return; /* evaluated again this tick (world_tick_again): done */
+    if (!s->ticked) {
         s->due = n->values[s->loop].u.b && running_at(n, s, now);
-    else if (!s->due && start > s->last_tick && start <= now)
+        if (start > now)
+            s->start_given = true; /* a start after the load */
+    }
+    if (s->start_given && start <= now) {
+        s->start_given = false;
         s->due = true;
+    }
     s->ticked = true;
     s->last_tick = now;
     if (!n->values[s->enabled].u.b)
@@ -183,9 +198,20 @@ static void ts_tick(World *w, Node *n, double now)
 static bool ts_event_in(World *w, Node *n, int field, const Value *v)
 {
     TimeSensorState *s = world_state(w, n);
-    if (!s || !s->active)
-        return false; /* inactive: every exposedField takes its event */
+    if (!s)
+        return false;
     double now = world_now(w);
+    if (!s->active) {
+        /* inactive: every exposedField takes its event; a startTime is
+         * waited for, and one already reached after this tick evaluated
+         * the sensor is evaluated at the end of the tick */
+        if (field == s->start_time) {
+            s->start_given = true;
+            if (v->u.t <= now && s->ticked && s->last_tick == now)
+                world_tick_again(w, n);
+        }
+        return false;
+    }
     if (field == s->start_time || field == s->cycle_interval)
         return true; /* 6.50: ignored while active, no _changed */
     if (field == s->stop_time) {
