@@ -52,6 +52,7 @@ add_library(vrml_nodes STATIC
   src/nodes/behaviours.c
   src/nodes/bindables.c
   src/nodes/catalog.c
+  src/nodes/geometry_events.c
   src/nodes/grouping.c
   src/nodes/interpolators.c
   src/nodes/mesh.c

@@ -14,6 +14,7 @@ extern const NodeBehaviour coordinate_interpolator_behaviour;
 extern const NodeBehaviour normal_interpolator_behaviour;
 extern const NodeBehaviour grouping_behaviour;         /* grouping.c */
 extern const NodeBehaviour bindable_behaviour;         /* bindables.c */
+extern const NodeBehaviour geometry_events_behaviour;  /* geometry_events.c */
 
 /* The behaviour of a standard type by its name, or NULL (most nodes need
  * none: exposedFields behave generically). */
