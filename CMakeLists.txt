@@ -111,6 +111,7 @@ add_library(vrml_render STATIC
   src/render/context_osmesa.c
   src/render/light_params.c
   src/render/matrix.c
+  src/render/peel.c
   src/render/renderer.c
   src/render/shaders.c
   src/render/snapshot.c)

@@ -3,15 +3,17 @@
  * the time of one full snapshot (render + readback + PNG + log line).
  *
  *   bench_snap ANIMATED_WORLD [FRAMES [WORLDS]]   (FRAMES defaults to 20;
- *                                                 WORLDS "123", all)
+ *                                                 WORLDS "1234", all)
  *
  * Worlds: (i) the animated demo given, advancing 0.1 s a frame; (ii) a
  * generated IndexedFaceSet of 1,000,000 triangles lit by 8 PointLights;
- * (iii) 10,000 generated Shapes (boxes on a grid). After one warm-up
- * frame (which builds the meshes) it prints the median time of a frame
- * (frame_collect + draw + glFinish) and of a full snapshot, with the
- * lighting `snap` picks (auto: by triangles a pixel), forward and
- * deferred (renderer.h). */
+ * (iii) 10,000 generated Shapes (boxes on a grid); (iv) 1,000 generated
+ * transparent Shapes (boxes 10 deep, up to 10 surfaces a pixel). After
+ * one warm-up frame (which builds the meshes) it prints the median time
+ * of a frame (frame_collect + draw + glFinish) and of a full snapshot,
+ * with the lighting `snap` picks (auto: by triangles a pixel), forward and
+ * deferred (renderer.h); (iv) with transparency peeled as snap does
+ * (RENDER_PEEL_LAYERS) and blended in shape order only (0 layers). */
 #include "../src/core/parser.h"
 #include "../src/events/world.h"
 #include "../src/nodes/catalog.h"
@@ -72,8 +74,24 @@ static char *many_shapes_world(size_t *len)
     return buf;
 }
 
+/* 10 x 10 x 10 boxes of transparency 0.5, the rows behind showing
+ * through the gaps of the rows in front. */
+static char *transparent_world(size_t *len)
+{
+    char *buf;
+    FILE *f = open_memstream(&buf, len);
+    fputs("#VRML V2.0 utf8\nViewpoint { position 0 0 30 }\nDirectionalLight { direction -1 -1 -1 }\n", f);
+    for (int k = 0; k < 1000; k++)
+        fprintf(f, "Transform { translation %g %g %d children Shape { appearance Appearance { material Material "
+                   "{ diffuseColor %g %g 0.5 transparency 0.5 } } geometry Box { size 1.6 1.6 0.4 } } }\n",
+                (k % 10) * 2.0 - 9.0 + 0.3 * (k / 100), (k / 10 % 10) * 2.0 - 9.0 + 0.2 * (k / 100), -(k / 100) * 2,
+                (k % 10) / 10.0, (k / 10 % 10) / 10.0);
+    fclose(f);
+    return buf;
+}
+
 static void run(const Registry *reg, const char *name, const char *text, size_t len, int frames,
-                OffscreenContext *ctx, const char *dir, RenderLighting how)
+                OffscreenContext *ctx, const char *dir, RenderLighting how, int peel_layers)
 {
     DiagList d;
     diag_init(&d);
@@ -93,6 +111,7 @@ static void run(const Registry *reg, const char *name, const char *text, size_t 
         exit(1);
     }
     renderer_set_lighting(r, how);
+    renderer_set_peel_layers(r, peel_layers);
     double *ft = malloc(sizeof(double) * (size_t)frames), *st = malloc(sizeof(double) * (size_t)frames);
     unsigned char *rgb = malloc(W * H * 3);
     char path[300];
@@ -120,8 +139,9 @@ static void run(const Registry *reg, const char *name, const char *text, size_t 
     fclose(jsonl);
     double frame = median_of(ft, frames), snapshot = median_of(st, frames);
     static const char *const ways[] = { "auto", "forward", "deferred" };
-    printf("%s, %s lighting: median frame %.1f ms (%.1f fps), median full snapshot %.1f ms, of %d frames\n", name,
-           ways[how], frame * 1e3, 1.0 / frame, snapshot * 1e3, frames);
+    printf("%s, %s lighting, %d peel layers: median frame %.1f ms (%.1f fps), median full snapshot %.1f ms, of %d "
+           "frames\n",
+           name, ways[how], peel_layers, frame * 1e3, 1.0 / frame, snapshot * 1e3, frames);
     free(ft);
     free(st);
     free(rgb);
@@ -160,16 +180,20 @@ int main(int argc, char **argv)
     static char demo[1 << 20];
     size_t n = fread(demo, 1, sizeof demo, in);
     fclose(in);
-    size_t lens[3] = { n, 0, 0 };
-    char *texts[3] = { demo, big_mesh_world(&lens[1]), many_shapes_world(&lens[2]) };
-    static const char *const names[3] = { "(i) animated demo", "(ii) 1,000,000 triangles, 8 lights",
-                                          "(iii) 10,000 Shapes" };
+    size_t lens[4] = { n, 0, 0, 0 };
+    char *texts[4] = { demo, big_mesh_world(&lens[1]), many_shapes_world(&lens[2]), transparent_world(&lens[3]) };
+    static const char *const names[4] = { "(i) animated demo", "(ii) 1,000,000 triangles, 8 lights",
+                                          "(iii) 10,000 Shapes", "(iv) 1,000 transparent Shapes" };
     for (int k = 0; k < 3; k++)
         if (!only || strchr(only, '1' + k))
             for (int how = RENDER_LIGHTING_AUTO; how <= RENDER_LIGHTING_DEFERRED; how++)
-                run(&reg, names[k], texts[k], lens[k], frames, ctx, dir, (RenderLighting)how);
-    free(texts[1]);
-    free(texts[2]);
+                run(&reg, names[k], texts[k], lens[k], frames, ctx, dir, (RenderLighting)how, RENDER_PEEL_LAYERS);
+    if (!only || strchr(only, '4')) {
+        run(&reg, names[3], texts[3], lens[3], frames, ctx, dir, RENDER_LIGHTING_AUTO, RENDER_PEEL_LAYERS);
+        run(&reg, names[3], texts[3], lens[3], frames, ctx, dir, RENDER_LIGHTING_AUTO, 0);
+    }
+    for (int k = 1; k < 4; k++)
+        free(texts[k]);
     char cleanup[400];
     snprintf(cleanup, sizeof cleanup, "%s/0000.png", dir);
     unlink(cleanup);

@@ -32,6 +32,7 @@ uint64_t batch_signature(const BatchPart *parts, size_t n)
         h = mix(h, b->emissive, sizeof b->emissive);
         h = mix(h, &b->ambient_intensity, sizeof b->ambient_intensity);
         h = mix(h, &b->shininess, sizeof b->shininess);
+        h = mix(h, &b->transparency, sizeof b->transparency);
     }
     return h;
 }
@@ -81,6 +82,7 @@ bool batch_merge(const BatchPart *parts, size_t n, BatchData *out)
             }
             o[15] = b->ambient_intensity;
             o[16] = b->shininess;
+            o[17] = b->transparency;
         }
         for (uint32_t i = 0; i < b->index_count; i++)
             out->indices[out->index_count++] = base + b->indices[i];

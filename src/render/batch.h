@@ -1,5 +1,5 @@
-/* Batching: many small opaque lit shapes that share their lights and culling
- * become one draw. Their vertices are moved to world space on the CPU and
+/* Batching: many small lit shapes that share their lights and culling
+ * (and are all opaque or all transparent) become one draw. Their vertices are moved to world space on the CPU and
  * carry their Material, so one draw call serves thousands of Shapes (in
  * llvmpipe a draw call costs about 10 us, more than a small mesh). */
 #ifndef VRML_BATCH_H
@@ -11,8 +11,9 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#define BATCH_FLOATS 17 /* position 3, normal 3, diffuse 3, specular 3,
-                           emissive 3, ambientIntensity, shininess */
+#define BATCH_FLOATS 18 /* position 3, normal 3, diffuse 3, specular 3,
+                           emissive 3, ambientIntensity, shininess,
+                           transparency */
 #define BATCH_MAX_MESH_VERTICES 4096 /* bigger meshes draw on their own */
 #define BATCH_MAX_VERTICES (1u << 20)  /* one batch's buffer: 76 MiB at most */
 
@@ -23,7 +24,7 @@ typedef struct {
     uint32_t mesh_signature;          /* changes when the mesh does */
     Mat4 model;
     float diffuse[3], specular[3], emissive[3];
-    float ambient_intensity, shininess;
+    float ambient_intensity, shininess, transparency;
 } BatchPart;
 
 typedef struct {

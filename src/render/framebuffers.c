@@ -26,9 +26,7 @@ void framebuffers_release(Framebuffers *fb)
     fb->failed_height = fh;
 }
 
-/* A failed allocation leaves GL_OUT_OF_MEMORY behind, which would fail
- * the frame that goes on without these buffers. */
-static void take_errors(void)
+void framebuffers_take_errors(void)
 {
     for (int k = 0; k < 16 && glGetError() != GL_NO_ERROR; k++) {
     }
@@ -63,7 +61,7 @@ bool framebuffers_size(Framebuffers *fb, int width, int height)
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (!ok) {
         framebuffers_release(fb);
-        take_errors();
+        framebuffers_take_errors();
         fb->failed_width = width;
         fb->failed_height = height;
     }
@@ -96,7 +94,7 @@ bool framebuffers_gbuffer(Framebuffers *fb)
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (!ok) {
         release_gbuffer(fb);
-        take_errors();
+        framebuffers_take_errors();
         fb->gbuffer_failed = true;
     }
     return ok;

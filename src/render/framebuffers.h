@@ -43,5 +43,8 @@ bool framebuffers_size(Framebuffers *fb, int width, int height);
  * way). */
 bool framebuffers_gbuffer(Framebuffers *fb);
 void framebuffers_release(Framebuffers *fb);
+/* Takes the errors a failed allocation left (GL_OUT_OF_MEMORY), which
+ * would fail the frame that goes on without those buffers. */
+void framebuffers_take_errors(void);
 
 #endif

@@ -11,6 +11,7 @@
 #include "../core/name_map.h"
 #include "gl.h"
 #include "light_params.h"
+#include "peel.h"
 #include "shaders.h"
 
 #include <math.h>
@@ -70,6 +71,7 @@ typedef struct {
     bool used;
     GLuint id;
     int components;
+    bool translucent;     /* some alpha below 255 */
 } GpuTexture;
 
 /* A linked program and its uniform locations, looked up once per name:
@@ -111,6 +113,8 @@ struct Renderer {
     RenderStats stats; /* of the last frame */
     DiagList *warnings; /* renderer_report_to; NULL: none kept */
     Framebuffers framebuffers;
+    Peel peel;
+    int peel_layers; /* renderer_set_peel_layers */
     unsigned frame;
     Fog fog;                         /* this frame's */
     GLuint empty_vao;
@@ -180,6 +184,7 @@ Renderer *renderer_new(char *err, size_t errn)
         return NULL;
     }
     r->programs_kept = RENDER_PROGRAMS_MAX;
+    r->peel_layers = RENDER_PEEL_LAYERS;
     name_map_init(&r->background.locations);
     /* the background and the commonest variant (lit, the headlight) at
      * once: a broken GL shows here */
@@ -261,6 +266,11 @@ void renderer_free(Renderer *r)
     for (size_t k = 0; k < r->nprograms; k++)
         drop_program(r->programs[k]);
     framebuffers_release(&r->framebuffers);
+    peel_release(&r->peel);
+    if (r->peel.composite)
+        glDeleteProgram(r->peel.composite);
+    if (r->peel.resolve)
+        glDeleteProgram(r->peel.resolve);
     if (r->background.id)
         glDeleteProgram(r->background.id);
     name_map_free(&r->background.locations);
@@ -442,6 +452,17 @@ typedef struct {
     int width, height, components;
 } TexturePixels;
 
+/* Whether some pixel's alpha is below 255: a texture with an alpha
+ * channel that is everywhere opaque draws as an opaque one. */
+static bool translucent(const TexturePixels *t)
+{
+    size_t n = (size_t)t->width * (size_t)t->height;
+    for (size_t k = 0; k < n; k++)
+        if (t->rgba[4 * k + 3] != 255)
+            return true;
+    return false;
+}
+
 /* 6.33 PixelTexture: the SFImage, rows already bottom to top, each pixel
  * an int with the high byte first (5.5). */
 static bool pixel_texture(const Node *t, TexturePixels *out)
@@ -576,6 +597,7 @@ static GpuTexture *texture_for(Renderer *r, const Node *t, const char *base)
     g->signature = sig;
     g->used = true;
     g->components = ok ? tp.components : 0;
+    g->translucent = ok && translucent(&tp);
     g->id = 0;
     if (!ok)
         return NULL;
@@ -781,7 +803,7 @@ static Program *use_program(Renderer *r, unsigned key, bool light_pass, const in
         }
         char defines[512];
         shader_variant_defines(key, lights, defines, sizeof defines);
-        p->id = light_pass ? link_program(defines, deferred_vertex_shader, deferred_fragment_shader, true, err, errn)
+        p->id = light_pass ? link_program(defines, full_screen_vertex_shader, deferred_fragment_shader, true, err, errn)
                            : link_program(defines, shape_vertex_shader, shape_fragment_shader, true, err, errn);
         if (!p->id) {
             free(p);
@@ -840,9 +862,13 @@ static int back_to_front(const void *a, const void *b)
     return (x->order > y->order) - (x->order < y->order);
 }
 
-/* Whether a shape blends: a Material transparency, or a texture with
- * alpha (Tables 2-5 and 2-6). */
-static bool blends(Renderer *r, const DrawItem *d, const char *base, size_t *texture)
+/* Whether a shape blends, and its texture. Tables 2-5 and 2-6: the alpha
+ * is a 2- or 4-component texture's, else 1 - the Material's transparency
+ * (1 without a Material). A shape blends when some alpha is below 1 once
+ * stored in 8 bits: a transparency under 0.5 / 255 is opaque, and so is a
+ * texture whose alpha is 255 everywhere. Lines and points are not
+ * textured (6.24, 6.36). */
+static bool blends(Renderer *r, const DrawItem *d, const GpuMesh *m, const char *base, size_t *texture)
 {
     *texture = NO_INDEX;
     if (!d->appearance)
@@ -852,7 +878,9 @@ static bool blends(Renderer *r, const DrawItem *d, const char *base, size_t *tex
     const GpuTexture *gt = tex ? texture_for(r, tex, base) : NULL;
     if (gt)
         *texture = (size_t)(gt - r->textures);
-    return (mat && node_known(mat, WF_transparency)->u.f > 0.0f) || (gt && (gt->components == 2 || gt->components == 4));
+    if (gt && m->primitive == MESH_TRIANGLES && (gt->components == 2 || gt->components == 4))
+        return gt->translucent;
+    return mat && node_known(mat, WF_transparency)->u.f * 255.0f >= 0.5f;
 }
 
 /* The variant a shape is drawn with (shaders.h), and its texture. */
@@ -872,8 +900,8 @@ static unsigned shape_key(const Renderer *r, const DrawItem *d, const GpuMesh *m
     return key;
 }
 
-/* Material and texture uniforms (Tables 2-5, 2-6); whether it blends. */
-static bool set_appearance(Program *p, const DrawItem *d, const GpuMesh *m, const GpuTexture *gt)
+/* Material and texture uniforms (Tables 2-5, 2-6). */
+static void set_appearance(Program *p, const DrawItem *d, const GpuMesh *m, const GpuTexture *gt)
 {
     const Node *material = d->appearance ? typed_node(d->appearance, WF_material, STANDARD_Material) : NULL;
     const Node *tt = d->appearance ? typed_node(d->appearance, WF_textureTransform, STANDARD_TextureTransform) : NULL;
@@ -901,8 +929,6 @@ static bool set_appearance(Program *p, const DrawItem *d, const GpuMesh *m, cons
         glBindTexture(GL_TEXTURE_2D, gt->id);
         glUniform1i(loc(p, "u_texture"), 0);
     }
-    return (material && node_known(material, WF_transparency)->u.f > 0.0f) ||
-           (gt && (gt->components == 2 || gt->components == 4));
 }
 
 static void draw_background(Renderer *r, const Frame *f, const Mat4 *projection)
@@ -966,23 +992,24 @@ static double far_plane(const Frame *f, const Draw *draws, size_t n, double near
     return far;
 }
 
-/* A draw that may join a batch: opaque lit triangles without texture or
+/* A draw that may join a batch: lit triangles without texture or
  * per-vertex colours, small enough to keep a CPU copy. */
 static bool batchable(const Draw *d)
 {
     const GpuMesh *m = d->mesh;
     const Node *app = d->item->appearance;
-    if (d->transparent || !m->cpu_positions || m->cpu_vertices > BATCH_MAX_MESH_VERTICES || m->has_colors ||
+    if (!m->cpu_positions || m->cpu_vertices > BATCH_MAX_MESH_VERTICES || m->has_colors ||
         m->primitive != MESH_TRIANGLES || !app ||
         !typed_node(app, WF_material, STANDARD_Material))
         return false;
     return !node_known(app, WF_texture)->u.node;
 }
 
-/* Draws that can share one batch: the same culling, winding and lights. */
+/* Draws that can share one batch: the same culling, winding, lights and
+ * pass (opaque or transparent). */
 static bool same_batch(const Frame *f, const Draw *a, const Draw *b)
 {
-    return a->mesh->solid == b->mesh->solid &&
+    return a->transparent == b->transparent && a->mesh->solid == b->mesh->solid &&
            (mat4_det3(&a->item->model) < 0.0) == (mat4_det3(&b->item->model) < 0.0) &&
            same_scope(f, a->item, b->item);
 }
@@ -1004,6 +1031,7 @@ static void batch_part(const Draw *d, BatchPart *b)
     memcpy(b->emissive, node_known(mat, WF_emissiveColor)->u.v, sizeof b->emissive);
     b->ambient_intensity = node_known(mat, WF_ambientIntensity)->u.f;
     b->shininess = node_known(mat, WF_shininess)->u.f;
+    b->transparency = node_known(mat, WF_transparency)->u.f;
 }
 
 /* The GPU buffers of a batch, made again only when a part changed. */
@@ -1048,7 +1076,7 @@ static GpuBatch *batch_for(Renderer *r, const Draw *draws, size_t n)
     glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)((size_t)data.vertex_count * BATCH_FLOATS * sizeof(float)),
                  data.vertices, GL_STATIC_DRAW);
     static const struct { GLuint attr; int width, offset; } layout[] = {
-        { 0, 3, 0 }, { 1, 3, 3 }, { 4, 3, 6 }, { 5, 3, 9 }, { 6, 3, 12 }, { 7, 2, 15 },
+        { 0, 3, 0 }, { 1, 3, 3 }, { 4, 3, 6 }, { 5, 3, 9 }, { 6, 3, 12 }, { 7, 3, 15 },
     };
     for (size_t k = 0; k < sizeof layout / sizeof layout[0]; k++) {
         glVertexAttribPointer(layout[k].attr, layout[k].width, GL_FLOAT, GL_FALSE, BATCH_FLOATS * sizeof(float),
@@ -1150,15 +1178,26 @@ static void pick_indices(Renderer *r, Culled *c, const CullView *view, const flo
     }
 }
 
-/* Draws one Drawable, forward or into the G-buffer. */
+/* How a shape is drawn (peel.h): as usual (opaque, sorted, or a layer's
+ * colour pass); the depth pass of the first layer or of a later one (only
+ * what lies behind the layer before); behind the last layer. */
+typedef enum { PEEL_NONE, PEEL_DEPTH_FIRST, PEEL_DEPTH_NEXT, PEEL_BEHIND } PeelPass;
+
+/* Draws one Drawable, forward or into the G-buffer, with the blending and
+ * depth writes the caller set. */
 static bool draw_drawable(Renderer *r, const Frame *f, const Draw *draws, const Drawable *dr, const float vp[16],
-                          const Mat4 *view_projection, int width, int height, char *err, size_t errn)
+                          const Mat4 *view_projection, int width, int height, PeelPass peel, char *err,
+                          size_t errn)
 {
     const DrawItem *d = draws[dr->first].item;
     GpuMesh *m = draws[dr->first].mesh;
     GpuBatch *batch = dr->batch != NO_INDEX ? &r->batches[dr->batch] : NULL;
     /* the G-buffer holds colours before fog: the light pass fogs */
     unsigned key = dr->light_set ? (dr->key & ((1u << SHADER_FOG_SHIFT) - 1)) | SHADER_GBUFFER : dr->key;
+    if (peel == PEEL_DEPTH_FIRST || peel == PEEL_DEPTH_NEXT)
+        key = (key & (SHADER_BATCHED | SHADER_TEXTURED)) | SHADER_PEEL_DEPTH; /* alpha, no colour */
+    else if (peel == PEEL_BEHIND)
+        key |= SHADER_PEEL;
     static const int no_lights[3] = { 0, 0, 0 };
     const LightList *lights = (key & SHADER_LIT) && !(key & SHADER_GBUFFER) ? lights_of(r, f, d) : NULL;
     Program *p = use_program(r, key, false, lights ? lights->count : no_lights, f, vp, err, errn);
@@ -1166,13 +1205,10 @@ static bool draw_drawable(Renderer *r, const Frame *f, const Draw *draws, const 
         return false;
     if (!batch)
         set_appearance(p, d, m, dr->texture != NO_INDEX ? &r->textures[dr->texture] : NULL);
-    if (dr->transparent) {
-        glEnable(GL_BLEND);
-        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-        glDepthMask(GL_FALSE);
-    } else {
-        glDisable(GL_BLEND);
-        glDepthMask(GL_TRUE);
+    if (peel != PEEL_NONE) {
+        glUniform1i(loc(p, "u_peel_test"), peel == PEEL_DEPTH_NEXT);
+        glUniform1i(loc(p, "u_peel_z"), PEEL_Z_UNIT);
+        glUniform1i(loc(p, "u_opaque_z"), PEEL_OPAQUE_UNIT);
     }
     if (!batch) {
         float m16[16];
@@ -1267,6 +1303,70 @@ static bool light_pass(Renderer *r, const Frame *f, const DrawItem *const *sets,
     return ok;
 }
 
+/* The two full-screen programs of depth peeling, linked when first
+ * needed. */
+static bool peel_programs(Renderer *r, char *err, size_t errn)
+{
+    Peel *p = &r->peel;
+    if (!p->composite)
+        p->composite = link_program("", full_screen_vertex_shader, peel_composite_fragment_shader, false, err, errn);
+    if (p->composite && !p->resolve)
+        p->resolve = link_program("", full_screen_vertex_shader, peel_resolve_fragment_shader, false, err, errn);
+    return p->composite && p->resolve;
+}
+
+/* The transparent drawables, after the opaque ones: peeled (peel.h) in
+ * the renderer's own colour framebuffer when the peeling buffers can be
+ * had; behind the last layer, or without the buffers, blended farthest
+ * box centre first. */
+static bool draw_transparent(Renderer *r, const Frame *f, const Draw *draws, const Drawable *drs, size_t n,
+                             const float vp16[16], const Mat4 *vp, int width, int height, bool own, char *err,
+                             size_t errn)
+{
+    Peel *pl = &r->peel;
+    GLuint colour_fbo = r->framebuffers.colour_fbo;
+    bool peel = own && r->peel_layers > 0 && peel_programs(r, err, errn) &&
+                peel_size(pl, width, height, r->framebuffers.colour);
+    bool ok = true;
+    int layer = 0;
+    if (peel) {
+        peel_begin(pl, colour_fbo);
+        for (; layer < r->peel_layers && ok; layer++) {
+            peel_layer_depth(pl, layer);
+            PeelPass pass = layer ? PEEL_DEPTH_NEXT : PEEL_DEPTH_FIRST;
+            for (size_t k = 0; k < n && ok; k++)
+                ok = draw_drawable(r, f, draws, &drs[k], vp16, vp, width, height, pass, err, errn);
+            if (!peel_layer_colour(pl, layer))
+                break;
+            for (size_t k = 0; k < n && ok; k++)
+                ok = draw_drawable(r, f, draws, &drs[k], vp16, vp, width, height, PEEL_NONE, err, errn);
+            peel_layer_end(pl, layer);
+        }
+        r->stats.peel_layers = layer;
+        if (layer == r->peel_layers)
+            peel_behind(pl);
+        else
+            glBindFramebuffer(GL_FRAMEBUFFER, colour_fbo);
+    }
+    if (ok && (!peel || layer == r->peel_layers)) {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        glEnable(GL_DEPTH_TEST);
+        if (!peel)
+            glDepthFunc(GL_LEQUAL);
+        glDepthMask(GL_FALSE);
+        for (size_t k = 0; k < n && ok; k++)
+            ok = draw_drawable(r, f, draws, &drs[k], vp16, vp, width, height, peel ? PEEL_BEHIND : PEEL_NONE, err,
+                               errn);
+        glDisable(GL_BLEND);
+        glDepthMask(GL_TRUE);
+    }
+    if (peel)
+        peel_resolve(pl, colour_fbo);
+    return ok;
+}
+
+void renderer_set_peel_layers(Renderer *r, int n) { r->peel_layers = n < 0 ? 0 : n; }
 void renderer_set_lighting(Renderer *r, RenderLighting how) { r->lighting = how; }
 void renderer_set_culling(Renderer *r, RenderCulling how) { r->culling = how; }
 void renderer_report_to(Renderer *r, DiagList *warnings) { r->warnings = warnings; }
@@ -1326,7 +1426,7 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
     if (!(r->fog.visibility_range > 0.0))
         r->fog.kind = FOG_NONE; /* Table 2-8: no fog */
     for (size_t k = 0; k < n; k++) {
-        draws[k].transparent = blends(r, draws[k].item, f->base_url, &draws[k].texture);
+        draws[k].transparent = blends(r, draws[k].item, draws[k].mesh, f->base_url, &draws[k].texture);
         draws[k].order = k;
         const GpuMesh *m = draws[k].mesh;
         double c[3] = { (m->bbox_min[0] + m->bbox_max[0]) / 2, (m->bbox_min[1] + m->bbox_max[1]) / 2,
@@ -1386,6 +1486,8 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
     draw_background(r, f, &projection);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
     bool ok = true;
     size_t k = 0;
     if (nsets) {
@@ -1401,7 +1503,7 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
                 glColorMaski(b, on, on, on, on);
             }
             glStencilFunc(GL_ALWAYS, drs[k].light_set, 0xFF);
-            ok = draw_drawable(r, f, draws, &drs[k], vp16, &vp, width, height, err, errn);
+            ok = draw_drawable(r, f, draws, &drs[k], vp16, &vp, width, height, PEEL_NONE, err, errn);
         }
         for (GLuint b = 0; b <= GBUFFER_TARGETS; b++)
             glColorMaski(b, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -1410,8 +1512,10 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
         glDisable(GL_STENCIL_TEST);
         glEnable(GL_DEPTH_TEST);
     }
-    for (; k < nd && ok; k++)
-        ok = draw_drawable(r, f, draws, &drs[k], vp16, &vp, width, height, err, errn);
+    for (; k < nd && ok && !drs[k].transparent; k++)
+        ok = draw_drawable(r, f, draws, &drs[k], vp16, &vp, width, height, PEEL_NONE, err, errn);
+    if (ok && k < nd)
+        ok = draw_transparent(r, f, draws, drs + k, nd - k, vp16, &vp, width, height, own, err, errn);
     if (own) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, fb->colour_fbo);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);

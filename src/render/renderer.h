@@ -49,11 +49,19 @@ void renderer_report_to(Renderer *r, DiagList *warnings);
 #define RENDER_PROGRAMS_MAX 64
 void renderer_keep_programs(Renderer *r, size_t n);
 
+/* Transparent shapes are blended per pixel in depth order by depth
+ * peeling (peel.h), up to n layers (RENDER_PEEL_LAYERS by default); what
+ * lies behind the last is blended in shape order, farthest box centre
+ * first. 0 blends every transparent shape in that order, for tests. */
+#define RENDER_PEEL_LAYERS 8
+void renderer_set_peel_layers(Renderer *r, int n);
+
 /* What the last frame did: sets of lights of its deferred pass (0: all
- * forward), triangles given to GL and triangles culled before, programs
- * it had to link. */
+ * forward), layers of transparent fragments peeled, triangles given to GL
+ * and triangles culled before, programs it had to link. */
 typedef struct {
     int light_sets;
+    int peel_layers;
     size_t triangles_drawn, triangles_culled;
     size_t programs_linked;
 } RenderStats;

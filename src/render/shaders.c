@@ -12,6 +12,8 @@
  * (texture sampling, fog, lighting for unlit shapes) is left out at
  * compile time rather than skipped at run time. */
 const char shape_vertex_shader[] =
+    /* a layer's colour pass finds its depth pass's fragments by EQUAL */
+    "invariant gl_Position;\n"
     "layout(location = 0) in vec3 a_position;\n"
     "layout(location = 1) in vec3 a_normal;\n"
     "layout(location = 2) in vec3 a_color;\n"
@@ -32,9 +34,9 @@ const char shape_vertex_shader[] =
     "layout(location = 4) in vec3 a_diffuse;\n"
     "layout(location = 5) in vec3 a_specular;\n"
     "layout(location = 6) in vec3 a_emissive;\n"
-    "layout(location = 7) in vec2 a_params;\n" /* ambientIntensity, shininess */
+    "layout(location = 7) in vec3 a_params;\n" /* ambientIntensity, shininess, transparency */
     "flat out vec3 v_diffuse, v_specular, v_emissive;\n"
-    "flat out vec2 v_params;\n"
+    "flat out vec3 v_params;\n"
     "#else\n"
     "uniform mat4 u_model;\n"
     "uniform mat3 u_normal_matrix;\n"
@@ -158,7 +160,9 @@ const char lighting_functions[] =
  * for the deferred light pass (framebuffers.h). */
 const char shape_fragment_shader[] =
     "in vec3 v_world;\n"
-    "#if GBUFFER\n"
+    "#if PEEL_DEPTH\n"
+    "layout(location = 1) out float peel_z;\n"
+    "#elif GBUFFER\n"
     /* location 0 is the colour (framebuffers.h) */
     "layout(location = 1) out vec4 g_position;\n" /* world xyz, shininess */
     "layout(location = 2) out vec4 g_normal;\n"   /* facing the viewer's side, ambientIntensity */
@@ -179,7 +183,7 @@ const char shape_fragment_shader[] =
     "#endif\n"
     "#if BATCHED\n"
     "flat in vec3 v_diffuse, v_specular, v_emissive;\n"
-    "flat in vec2 v_params;\n"
+    "flat in vec3 v_params;\n"
     "#else\n"
     /* u_diffuse of an unlit shape: its colour without Color or texture */
     "uniform vec3 u_diffuse, u_specular, u_emissive;\n"
@@ -189,11 +193,27 @@ const char shape_fragment_shader[] =
     "in vec3 v_normal;\n"
     "uniform bool u_two_sided;\n"
     "#endif\n"
+    /* peel.h: not behind the opaque surfaces; in a layer's depth pass,
+     * only what lies behind the previous layer */
+    "#if PEEL || PEEL_DEPTH\n"
+    "uniform sampler2D u_opaque_z;\n"
+    "#endif\n"
+    "#if PEEL_DEPTH\n"
+    "uniform bool u_peel_test;\n"
+    "uniform sampler2D u_peel_z;\n"
+    "#endif\n"
     "void main() {\n"
-    /* the Material: the vertex's for a batch (opaque), else uniforms */
+    "#if PEEL || PEEL_DEPTH\n"
+    "  ivec2 at = ivec2(gl_FragCoord.xy);\n"
+    "  if (gl_FragCoord.z > texelFetch(u_opaque_z, at, 0).r) discard;\n"
+    "#endif\n"
+    "#if PEEL_DEPTH\n"
+    "  if (u_peel_test && gl_FragCoord.z <= texelFetch(u_peel_z, at, 0).r) discard;\n"
+    "#endif\n"
+    /* the Material: the vertex's for a batch, else uniforms */
     "#if BATCHED\n"
     "  vec3 m_diffuse = v_diffuse, m_specular = v_specular, m_emissive = v_emissive;\n"
-    "  float m_ambient = v_params.x, m_shininess = v_params.y, m_transparency = 0.0;\n"
+    "  float m_ambient = v_params.x, m_shininess = v_params.y, m_transparency = v_params.z;\n"
     "#else\n"
     "  vec3 m_diffuse = u_diffuse, m_specular = u_specular, m_emissive = u_emissive;\n"
     "  float m_ambient = u_ambient_intensity, m_shininess = u_shininess, m_transparency = u_transparency;\n"
@@ -211,6 +231,11 @@ const char shape_fragment_shader[] =
     "  if (u_tex_components <= 2) od = t.r * od; else od = t.rgb;\n"
     "  if (u_tex_components == 2 || u_tex_components == 4) alpha = t.a;\n"
     "#endif\n"
+    "#if PEEL_DEPTH\n"
+    /* alpha 0 changes nothing: no layer for it */
+    "  if (alpha <= 0.0) discard;\n"
+    "  peel_z = gl_FragCoord.z;\n"
+    "#else\n"
     "#if LIT\n"
     "  vec3 n = u_two_sided && !gl_FrontFacing ? -v_normal : v_normal;\n"
     "#endif\n"
@@ -228,17 +253,19 @@ const char shape_fragment_shader[] =
     "#endif\n"
     "  frag = vec4(clamp(fogged(v_world, colour), 0.0, 1.0), clamp(alpha, 0.0, 1.0));\n"
     "#endif\n"
+    "#endif\n"
     "}\n";
 
-/* The deferred light pass: a full-screen triangle whose pixels read the
- * G-buffer the GBUFFER variant wrote and light it as the forward shader
- * would have (the stencil keeps it to the pixels of one set of lights). */
-const char deferred_vertex_shader[] =
+/* A triangle over the whole viewport. */
+const char full_screen_vertex_shader[] =
     "void main() {\n"
     "  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)) * 2.0 - 1.0;\n"
     "  gl_Position = vec4(p, 0.0, 1.0);\n"
     "}\n";
 
+/* The deferred light pass: the pixels read the G-buffer the GBUFFER
+ * variant wrote and are lit as the forward shader would have lit them
+ * (the stencil keeps it to the pixels of one set of lights). */
 const char deferred_fragment_shader[] =
     "uniform sampler2D u_g_position, u_g_normal, u_g_diffuse, u_g_specular, u_g_emissive;\n"
     "out vec4 frag;\n"
@@ -249,6 +276,25 @@ const char deferred_fragment_shader[] =
     "  vec3 ms = texelFetch(u_g_specular, at, 0).rgb, me = texelFetch(u_g_emissive, at, 0).rgb;\n"
     "  vec3 colour = lit_colour(p.xyz, normalize(n.xyz), od, ms, me, n.w, p.w);\n"
     "  frag = vec4(clamp(fogged(p.xyz, colour), 0.0, 1.0), 1.0);\n"
+    "}\n";
+
+/* Depth peeling (peel.h): a layer premultiplied, for blending under the
+ * layers before it; then the layers over the colour under them. */
+const char peel_composite_fragment_shader[] =
+    "uniform sampler2D u_a;\n"
+    "out vec4 frag;\n"
+    "void main() {\n"
+    "  vec4 c = texelFetch(u_a, ivec2(gl_FragCoord.xy), 0);\n"
+    "  frag = vec4(c.rgb * c.a, c.a);\n"
+    "}\n";
+
+const char peel_resolve_fragment_shader[] =
+    "uniform sampler2D u_a, u_b;\n" /* the layers, the colour under them */
+    "out vec4 frag;\n"
+    "void main() {\n"
+    "  ivec2 at = ivec2(gl_FragCoord.xy);\n"
+    "  vec4 layers = texelFetch(u_a, at, 0);\n"
+    "  frag = vec4(layers.rgb + layers.a * texelFetch(u_b, at, 0).rgb, 1.0);\n"
     "}\n";
 
 /* A full-screen triangle; the direction of each pixel, in the
@@ -297,9 +343,11 @@ void shader_variant_defines(unsigned key, const int lights[3], char *buf, size_t
 {
     snprintf(buf, n,
              "#define LIT %d\n#define BATCHED %d\n#define VERTEX_COLOR %d\n#define TEXTURED %d\n"
-             "#define GBUFFER %d\n#define FOG_KIND %u\n"
+             "#define GBUFFER %d\n#define PEEL %d\n#define PEEL_DEPTH %d\n#define FOG_KIND %u\n"
              "#define DIRECTIONAL_END %d\n#define POINT_END %d\n#define LIGHT_END %d\n",
              (key & SHADER_LIT) != 0, (key & SHADER_BATCHED) != 0, (key & SHADER_VERTEX_COLOR) != 0,
-             (key & SHADER_TEXTURED) != 0, (key & SHADER_GBUFFER) != 0, key >> SHADER_FOG_SHIFT, lights[0],
+             (key & SHADER_TEXTURED) != 0, (key & SHADER_GBUFFER) != 0, (key & SHADER_PEEL) != 0,
+             (key & SHADER_PEEL_DEPTH) != 0,
+             key >> SHADER_FOG_SHIFT, lights[0],
              lights[0] + lights[1], lights[0] + lights[1] + lights[2]);
 }

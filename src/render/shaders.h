@@ -16,7 +16,9 @@ enum {
     SHADER_VERTEX_COLOR = 4, /* a Color node */
     SHADER_TEXTURED = 8,
     SHADER_GBUFFER = 16,     /* writes the G-buffer (framebuffers.h) */
-    SHADER_FOG_SHIFT = 5,
+    SHADER_PEEL = 32,        /* behind the last layer (peel.h) */
+    SHADER_PEEL_DEPTH = 64,  /* a layer's depth pass (peel.h) */
+    SHADER_FOG_SHIFT = 7,
 };
 /* The #defines of a variant whose shapes have lights[0] directional,
  * lights[1] point and lights[2] spot lights. */
@@ -25,8 +27,10 @@ void shader_variant_defines(unsigned key, const int lights[3], char *buf, size_t
 extern const char shape_vertex_shader[];
 extern const char lighting_functions[];
 extern const char shape_fragment_shader[];
-extern const char deferred_vertex_shader[];
+extern const char full_screen_vertex_shader[]; /* the deferred and peel passes' */
 extern const char deferred_fragment_shader[];
+extern const char peel_composite_fragment_shader[];
+extern const char peel_resolve_fragment_shader[];
 extern const char background_vertex_shader[];
 extern const char background_fragment_shader[];
 
