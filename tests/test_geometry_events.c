@@ -53,7 +53,7 @@ static const Case cases[] = {
 };
 
 /* The world around the geometry: lit, with a 2x2 intensity texture (6.33; it modulates
- * the Color node, Table 2-6). */
+ * the Color node, Table 4.6). */
 static char *world_text(const Case *c, const char *value)
 {
     char field[256], node[1024];

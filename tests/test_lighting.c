@@ -208,7 +208,7 @@ static void test_fog_blend_and_clamp(void **state)
     near_rgba(out, 1, 1, 1, 1.0); /* 2 and 3 clamp to 1 */
 }
 
-/* Table 2-5: unlit shapes. */
+/* Table 4.5: unlit shapes. */
 static void test_unlit_table(void **state)
 {
     (void)state;
@@ -241,7 +241,7 @@ static void test_unlit_table(void **state)
     near_rgba(out, 0.9, 0.8, 0.7, 0.6);
 }
 
-/* Table 2-6: the diffuse factor OD of lit shapes, seen through a light
+/* Table 4.6: the diffuse factor OD of lit shapes, seen through a light
  * straight on (colour = OD exactly). */
 static void test_lit_table(void **state)
 {

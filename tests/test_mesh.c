@@ -986,7 +986,7 @@ static void test_proto_instances_and_other_types(void **state)
 {
     (void)state;
     Mesh m;
-    /* 4.8.3: an instance stands for its first body node, as geometry and
+    /* 4.8.2: an instance stands for its first body node, as geometry and
      * as a property node */
     build("PROTO Brick [ field SFVec3f s 1 1 1 ] { Box { size IS s } }"
           " Shape { geometry Brick { s 2 4 6 } }",

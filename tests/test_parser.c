@@ -395,6 +395,26 @@ static void test_externproto(void **state)
     assert_int_equal(w->line, 4);
     assert_non_null(strstr(w->message, "EXTERNPROTO E3 has no usable definition"));
     parsed_free(&p);
+
+    /* a file that holds only an EXTERNPROTO that resolves to nothing: the
+     * warning says so (not that the URL list is empty) */
+    f = fopen(lib, "w");
+    fputs(HDR "EXTERNPROTO Nowhere [ field SFFloat h ] \"absent.wrl\"\n", f);
+    fclose(f);
+    f = fopen(world, "w");
+    fputs(HDR "EXTERNPROTO E4 [ field SFFloat h ] \"lib.wrl\"\nShape { geometry E4 {} }\n", f);
+    fclose(f);
+    registry_init(&p.reg);
+    diag_init(&p.diags);
+    assert_true(catalog_register(&p.reg, &p.diags));
+    p.scene = vrml_parse_file(&p.reg, world, &p.diags);
+    assert_non_null(p.scene);
+    w = first_diag(&p, DIAG_WARNING);
+    assert_non_null(w);
+    if (!strstr(w->message, "holds EXTERNPROTO Nowhere, which has no usable definition itself"))
+        fprintf(stderr, "%s\n", w->message);
+    assert_non_null(strstr(w->message, "holds EXTERNPROTO Nowhere, which has no usable definition itself"));
+    parsed_free(&p);
     unlink(lib);
     unlink(world);
     rmdir(dir);

@@ -275,7 +275,7 @@ static void test_eight_lights(void **state)
     compare(*state, world_text("diffuseColor 1 1 1", extra), &s, ls, 8, NULL);
 }
 
-/* Table 2-5: no Material, so unlit: white, or the Color node's colour. */
+/* Table 4.5: no Material, so unlit: white, or the Color node's colour. */
 static void test_unlit(void **state)
 {
     Surface s;

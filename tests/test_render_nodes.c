@@ -1,6 +1,6 @@
 /* What grouping and bindable nodes change in the picture (issue 4 item
  * 4), checked at pixels whose colour follows from the spec by hand:
- * unlit shapes are white or their Color (Table 2-5), so a pixel tells
+ * unlit shapes are white or their Color (Table 4.5), so a pixel tells
  * which shape is there. */
 #define _POSIX_C_SOURCE 200809L /* mkdtemp */
 #include "test_util.h"
@@ -311,7 +311,7 @@ static void test_cycle_in_graph(void **state)
 
 /* 6.22 ImageTexture from a file beside the world (a relative URL); the
  * image's top row is the top of the texture (t = 1). Unlit, an RGB
- * texture gives the pixel colour as is (Table 2-5). The 8x8 image has
+ * texture gives the pixel colour as is (Table 4.5). The 8x8 image has
  * four single-coloured quarters, so each quarter's centre is exact even
  * with filtering. */
 static void test_image_texture(void **state)

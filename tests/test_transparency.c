@@ -1,7 +1,7 @@
 /* Transparent surfaces blend in depth order per pixel (depth peeling,
  * peel.h), whatever order their shapes' box centres give. Every surface
  * is unlit in effect (no lights, no headlight, diffuse 0): its colour is
- * its emissiveColor and its alpha 1 - transparency (4.14, Table 2-6),
+ * its emissiveColor and its alpha 1 - transparency (4.14, Table 4.6),
  * over a white sky. Blending colour c of alpha a over what is behind, b,
  * gives a c + (1 - a) b; the expected pixels are worked out that way, in
  * the true order, below. */

@@ -133,11 +133,11 @@ bool externproto_resolve(Parser *P, ProtoDef *p, int line, int col)
             if (!path) {
                 snprintf(why, sizeof why, "'%s' is not a local file (URL fetching is not supported yet)", url);
             } else {
-                impl = load_file(P, path, fragment, why, sizeof why);
-                if (impl && impl->external)
-                    impl = impl->impl; /* an EXTERNPROTO of an EXTERNPROTO */
-                if (!impl && strstr(why, "has no PROTO") == NULL && why[0] == '\0')
-                    snprintf(why, sizeof why, "'%s' gives no PROTO", url);
+                ProtoDef *found = load_file(P, path, fragment, why, sizeof why);
+                impl = found && found->external ? found->impl : found; /* an EXTERNPROTO of one */
+                if (found && !impl)
+                    snprintf(why, sizeof why, "'%s' holds EXTERNPROTO %s, which has no usable definition itself",
+                             url, found->type->name);
             }
             free(path);
             free(fragment);

@@ -78,7 +78,7 @@ static ProtoDef *find_proto(const Parser *P, const char *name)
     return NULL;
 }
 
-/* 4.8.3: a PROTO's interface may not declare a name twice, and an
+/* 4.8.1: a PROTO's interface may not declare a name twice, and an
  * exposedField x also claims set_x and x_changed. */
 static bool interface_conflicts(const NodeType *t, const char *name, Access acc)
 {
@@ -250,7 +250,7 @@ static bool parse_proto(Parser *P, StatementList *out, const Token *kw)
         if (p->body.items[k].kind == ST_NODE)
             first = p->body.items[k].u.node;
     if (!first) {
-        parse_error(P, kw->line, kw->col, "PROTO %s has no node in its body (spec 4.8.1)", t->name);
+        parse_error(P, kw->line, kw->col, "PROTO %s has no node in its body (spec 4.8.2)", t->name);
         return false;
     }
     t->kinds = node_kinds(first);
@@ -347,7 +347,7 @@ static bool parse_route(Parser *P, Route **out)
     return true;
 }
 
-/* 4.8.3 Table 4.4: which interface member an inner member may be IS'd to.
+/* 4.8.2 Table 4.4: which interface member an inner member may be IS'd to.
  * inner is the access the inner name is used with (set_x is an eventIn). */
 static bool is_compatible(Access inner, Access iface)
 {
@@ -363,7 +363,7 @@ static bool add_is(Parser *P, Node *n, int field, Access used, const Token *is_t
 {
     Token it;
     if (!P->proto) {
-        parse_error(P, is_tok->line, is_tok->col, "IS is only allowed inside a PROTO body (spec 4.8.3)");
+        parse_error(P, is_tok->line, is_tok->col, "IS is only allowed inside a PROTO body (spec 4.8.2)");
         return false;
     }
     if (!expect_id(P, &it, "an interface name after IS"))
@@ -376,7 +376,7 @@ static bool add_is(Parser *P, Node *n, int field, Access used, const Token *is_t
     }
     const FieldDef *fi = &iface->fields[j], *fn = &n->type->fields[field];
     if (fi->type != fn->type || !is_compatible(used, fi->access)) {
-        parse_error(P, it.line, it.col, "incompatible PROTO interface: %s %s %s IS %s %s %s (spec 4.8.3)",
+        parse_error(P, it.line, it.col, "incompatible PROTO interface: %s %s %s IS %s %s %s (spec 4.8.2)",
                     access_name(used), value_type_name(fn->type), fn->name,
                     access_name(fi->access), value_type_name(fi->type), fi->name);
         return false;

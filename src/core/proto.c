@@ -1,4 +1,4 @@
-/* PROTO instance expansion: copy the body, wiring IS (4.8.3). */
+/* PROTO instance expansion: copy the body, wiring IS (4.8.2). */
 #include "proto.h"
 
 #include <stdint.h>
@@ -265,7 +265,7 @@ bool proto_instantiate(Scene *s, Node *instance, const bool *set,
         ValueType vt = t->fields[k].type;
         if (set[k] || (vt != VT_SFNode && vt != VT_MFNode))
             continue;
-        /* 4.8.3: each instance has its own copy of a node default */
+        /* 4.8.2: each instance has its own copy of a node default */
         Value v;
         bool ok = copy_value(&c, &v, &t->fields[k].default_value);
         if (!ok) {

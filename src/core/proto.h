@@ -1,4 +1,4 @@
-/* PROTO instances (spec 4.8.3): an instance owns a copy of its PROTO's
+/* PROTO instances (spec 4.8.2): an instance owns a copy of its PROTO's
  * body; interface values reach the inner fields through IS. */
 #ifndef VRML_PROTO_H
 #define VRML_PROTO_H

@@ -33,7 +33,7 @@ typedef struct {
     size_t count, cap;
 } StatementList;
 
-/* "field IS interfaceField" inside a PROTO body (4.8.3); access is how
+/* "field IS interfaceField" inside a PROTO body (4.8.2); access is how
  * the inner name is used (set_x: an eventIn of exposedField x). */
 typedef struct { int field, iface_field; Access access; } IsLink;
 
@@ -43,7 +43,7 @@ typedef struct { int iface; Node *node; int field; } InstanceLink;
 
 typedef struct ProtoInstance {
     Node **roots;          /* copies of the body's nodes; roots[0] is the
-                              node that stands for the instance (4.8.3) */
+                              node that stands for the instance (4.8.2) */
     size_t root_count;
     Route **routes;        /* copies of the body's routes (scene-owned) */
     size_t route_count;
@@ -117,7 +117,7 @@ bool statements_append(StatementList *l, StatementKind kind, void *item);
 void statements_free(StatementList *l);
 
 /* The node's own non-PROTO type: for a PROTO instance, the type of its
- * first body node, followed through nested instances (4.8.3). NULL for an
+ * first body node, followed through nested instances (4.8.2). NULL for an
  * instance of an EXTERNPROTO without a body. */
 const NodeType *node_effective_type(const Node *n);
 unsigned node_kinds(const Node *n);

@@ -76,7 +76,7 @@ static bool attach_route(World *w, Route *r)
     return true;
 }
 
-/* 4.8.3: events into an instance's interface reach the inner members
+/* 4.8.2: events into an instance's interface reach the inner members
  * IS'd to it; events out of inner members leave through the interface. */
 static bool attach_instance(World *w, Node *inst)
 {

@@ -1,4 +1,4 @@
-/* The six interpolators (4.6.8; 6.10, 6.15, 6.31, 6.32, 6.36, 6.38).
+/* The six interpolators (4.6.8; 6.10, 6.13, 6.31, 6.32, 6.37, 6.39).
  *
  * set_fraction t evaluates the piecewise-linear f(t): v0 below the first
  * key, the last value above the last key, v_i at a key k_i (the last of

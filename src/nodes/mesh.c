@@ -61,7 +61,7 @@ void mesh_free(Mesh *m)
 
 const Node *mesh_resolve(const Node *n)
 {
-    /* 4.8.3: an instance is its first body node; the depth bound of
+    /* 4.8.2: an instance is its first body node; the depth bound of
      * instantiation bounds this walk too */
     for (int depth = 0; n && depth <= SCENE_MAX_PROTO_DEPTH; depth++) {
         if (!n->type->proto)

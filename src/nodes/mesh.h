@@ -66,7 +66,7 @@ typedef struct {
 
 /* Builds the mesh of a geometry node (Box, Cone, Cylinder, Sphere,
  * IndexedFaceSet, ElevationGrid, Extrusion, IndexedLineSet, PointSet; a
- * PROTO instance stands for its first body node, 4.8.3). Returns false
+ * PROTO instance stands for its first body node, 4.8.2). Returns false
  * for other types (Text: later issue), out of memory, or a mesh over
  * MESH_MAX_VERTICES; *out is then empty. A node that describes nothing
  * (no coord, too few heights) gives true and an empty mesh. Bad indices
@@ -80,7 +80,7 @@ void mesh_weld(Mesh *m);
 /* ---- For the builders in mesh_*.c only (shared helpers, mesh.c) ---- */
 
 /* The node that stands for n: a PROTO instance's first body node,
- * followed through nested instances (4.8.3). NULL when there is none
+ * followed through nested instances (4.8.2). NULL when there is none
  * (an EXTERNPROTO without a body). */
 const Node *mesh_resolve(const Node *n);
 

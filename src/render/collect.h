@@ -7,7 +7,7 @@
  * PointLight and SpotLight light everything within their radius. Switch
  * draws its chosen child, LOD the level for the viewer's distance,
  * Billboard turns its children to face the viewer, a PROTO instance draws
- * its first body node (4.8.3). */
+ * its first body node (4.8.2). */
 #ifndef VRML_COLLECT_H
 #define VRML_COLLECT_H
 

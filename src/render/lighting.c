@@ -1,4 +1,4 @@
-/* The 4.14 lighting equations, term by term with the spec's names:
+/* The lighting equations of 4.14.4, term by term with the spec's names:
  *
  *   Irgb = IFrgb (1 - f0) + f0 (OErgb + SUM(on_i att_i spot_i ILrgb_i
  *                                        (ambient_i + diffuse_i + specular_i)))
@@ -8,7 +8,7 @@
  *   specular_i = Ii OSrgb (N . ((L + V) / |L + V|))^(shininess 128)
  *
  * where "." is the dot product clamped below at 0. Unlit shapes take
- * Table 2-5 and then the same fog blend. */
+ * Table 4.5 and then the same fog blend. */
 #include "lighting.h"
 
 #include <math.h>
@@ -47,7 +47,7 @@ double lighting_attenuation(const double c[3], double d)
     return 1.0 / (q > 1.0 ? q : 1.0);
 }
 
-/* Table 2-7, conditions in order. */
+/* Table 4.7, conditions in order. */
 double lighting_spot_factor(double spot_angle, double beam_width, double cut_off)
 {
     if (spot_angle >= cut_off)
@@ -57,7 +57,7 @@ double lighting_spot_factor(double spot_angle, double beam_width, double cut_off
     return (spot_angle - cut_off) / (beam_width - cut_off);
 }
 
-/* Table 2-8, as written (dV equal to the range counts as beyond it). */
+/* Table 4.8, as written (dV equal to the range counts as beyond it). */
 double lighting_fog_interpolant(FogKind kind, double visibility, double dv)
 {
     if (kind == FOG_NONE || visibility <= 0.0)
@@ -69,7 +69,7 @@ double lighting_fog_interpolant(FogKind kind, double visibility, double dv)
     return exp(-dv / (visibility - dv));
 }
 
-/* Table 2-5 (unlit) or 2-6 (lit): the colour the equations start from and
+/* Table 4.5 (unlit) or 4.6 (lit): the colour the equations start from and
  * the alpha. For unlit shapes `od` is the final colour. */
 static void base_colour(const Surface *s, double od[3], double *alpha)
 {

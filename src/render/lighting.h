@@ -1,4 +1,4 @@
-/* The VRML97 lighting model (spec 4.14; lighting-2.14.txt), the CPU
+/* The VRML97 lighting model (spec 4.14, the equations of 4.14.4), the CPU
  * reference in double precision. The fragment shader evaluates the same
  * equations per pixel; render tests hold its pixels against these.
  *
@@ -42,7 +42,7 @@ typedef struct {
     Affine to_local;       /* world -> the fog's coordinate system */
 } Fog;
 
-/* What colours a point: Material (NULL for unlit, Table 2-5), the Color
+/* What colours a point: Material (NULL for unlit, Table 4.5), the Color
  * node's colour there (has_color), the texture's components there (0-4:
  * tex[0] intensity or RGB, tex[1] alpha of a 2-component texture, tex[3]
  * alpha of a 4-component one, all in [0,1]). */

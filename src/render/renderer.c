@@ -446,7 +446,7 @@ static GpuMesh *mesh_for(Renderer *r, const Node *g)
 }
 
 /* A texture's pixels as RGBA rows bottom to top (GL's t = 0 first) and
- * its component count (Table 2-5), or 0 components when it has none. */
+ * its component count (Table 4.5), or 0 components when it has none. */
 typedef struct {
     unsigned char *rgba;
     int width, height, components;
@@ -862,7 +862,7 @@ static int back_to_front(const void *a, const void *b)
     return (x->order > y->order) - (x->order < y->order);
 }
 
-/* Whether a shape blends, and its texture. Tables 2-5 and 2-6: the alpha
+/* Whether a shape blends, and its texture. Tables 4.5 and 4.6: the alpha
  * is a 2- or 4-component texture's, else 1 - the Material's transparency
  * (1 without a Material). A shape blends when some alpha is below 1 once
  * stored in 8 bits: a transparency under 0.5 / 255 is opaque, and so is a
@@ -900,7 +900,7 @@ static unsigned shape_key(const Renderer *r, const DrawItem *d, const GpuMesh *m
     return key;
 }
 
-/* Material and texture uniforms (Tables 2-5, 2-6). */
+/* Material and texture uniforms (Tables 4.5, 4.6). */
 static void set_appearance(Program *p, const DrawItem *d, const GpuMesh *m, const GpuTexture *gt)
 {
     const Node *material = d->appearance ? typed_node(d->appearance, WF_material, STANDARD_Material) : NULL;
@@ -917,7 +917,7 @@ static void set_appearance(Program *p, const DrawItem *d, const GpuMesh *m, cons
         glUniform1f(loc(p, "u_shininess"), node_known(material, WF_shininess)->u.f);
         glUniform1f(loc(p, "u_transparency"), node_known(material, WF_transparency)->u.f);
     } else {
-        set_vec3(p, "u_diffuse", white); /* Table 2-5: unlit white */
+        set_vec3(p, "u_diffuse", white); /* Table 4.5: unlit white */
         glUniform1f(loc(p, "u_transparency"), 0.0f);
     }
     if (gt) {
@@ -1424,7 +1424,7 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
     r->frame++;
     fog_params(f, &r->fog);
     if (!(r->fog.visibility_range > 0.0))
-        r->fog.kind = FOG_NONE; /* Table 2-8: no fog */
+        r->fog.kind = FOG_NONE; /* Table 4.8: no fog */
     for (size_t k = 0; k < n; k++) {
         draws[k].transparent = blends(r, draws[k].item, draws[k].mesh, f->base_url, &draws[k].texture);
         draws[k].order = k;

@@ -84,7 +84,7 @@ const char lighting_functions[] =
     "uniform float u_light_radius[MAX_LIGHTS], u_light_beam[MAX_LIGHTS], u_light_cutoff[MAX_LIGHTS];\n"
     "uniform mat4 u_light_to_local[MAX_LIGHTS];\n"
     "float cdot(vec3 a, vec3 b) { return max(dot(a, b), 0.0); }\n"
-    /* Table 2-7 */
+    /* Table 4.7 */
     "float spot_factor(float a, float bw, float co) {\n"
     "  if (a >= co) return 0.0;\n"
     "  if (a <= bw) return 1.0;\n"
@@ -139,7 +139,7 @@ const char lighting_functions[] =
     "uniform float u_fog_range;\n"
     "uniform mat4 u_fog_to_local;\n"
     "#endif\n"
-    /* Table 2-8, dV in the fog's coordinate system */
+    /* Table 4.8, dV in the fog's coordinate system */
     "vec3 fogged(vec3 world, vec3 colour) {\n"
     "#if FOG_KIND\n"
     "  vec3 fp = (u_fog_to_local * vec4(world, 1.0)).xyz;\n"
@@ -166,7 +166,7 @@ const char shape_fragment_shader[] =
     /* location 0 is the colour (framebuffers.h) */
     "layout(location = 1) out vec4 g_position;\n" /* world xyz, shininess */
     "layout(location = 2) out vec4 g_normal;\n"   /* facing the viewer's side, ambientIntensity */
-    "layout(location = 3) out vec4 g_diffuse;\n"  /* od of Tables 2-5/2-6 */
+    "layout(location = 3) out vec4 g_diffuse;\n"  /* od of Tables 4.5/4.6 */
     "layout(location = 4) out vec4 g_specular;\n"
     "layout(location = 5) out vec4 g_emissive;\n"
     "#else\n"
@@ -218,7 +218,7 @@ const char shape_fragment_shader[] =
     "  vec3 m_diffuse = u_diffuse, m_specular = u_specular, m_emissive = u_emissive;\n"
     "  float m_ambient = u_ambient_intensity, m_shininess = u_shininess, m_transparency = u_transparency;\n"
     "#endif\n"
-    /* Tables 2-5 and 2-6: the base colour and alpha */
+    /* Tables 4.5 and 4.6: the base colour and alpha */
     "#if VERTEX_COLOR\n"
     "  vec3 od = v_color;\n"
     "#else\n"

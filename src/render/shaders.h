@@ -11,7 +11,7 @@
  * (FogKind) above them. A shader is the #version line, the variant's
  * #defines, lighting_functions for fragment shaders, then its source. */
 enum {
-    SHADER_LIT = 1,          /* a Material and triangles (2.14 lit) */
+    SHADER_LIT = 1,          /* a Material and triangles (4.14.3 lit) */
     SHADER_BATCHED = 2,      /* batch.h vertices */
     SHADER_VERTEX_COLOR = 4, /* a Color node */
     SHADER_TEXTURED = 8,
