@@ -40,7 +40,7 @@ static void test_every_corpus_world_snaps(void **state)
     assert_non_null(cat);
     assert_non_null(fgets(line, sizeof line, cat));
     unsigned char rgb[W * H * 3];
-    int worlds = 0, failed = 0, mismatched = 0;
+    int worlds = 0, failed = 0, mismatched = 0, with_content = 0;
     while (fgets(line, sizeof line, cat)) {
         char *tab = strchr(line, '\t');
         if (!tab)
@@ -93,6 +93,12 @@ static void test_every_corpus_world_snaps(void **state)
                 worst = dd > worst ? dd : worst;
                 differ += dd > 1;
             }
+            /* two black (or one-colour) frames agree without showing
+             * anything: count the worlds whose frame has content */
+            bool content = false;
+            for (size_t k = 4; k < sizeof images[0] && !content; k++)
+                content = (k % 4 != 3) && images[0][k] != images[0][k % 4];
+            with_content += content;
             if (worst > 1) {
                 fprintf(stderr, "%s: deferred and culled differs from forward: worst %d/255, %d channels\n",
                         path, worst, differ);
@@ -121,9 +127,14 @@ static void test_every_corpus_world_snaps(void **state)
     diag_free(&d);
     registry_free(&reg);
     offscreen_free(ctx);
-    printf("corpus snap: %d worlds, %d failed, %d differ between forward and deferred + culled\n", worlds, failed,
-           mismatched);
+    printf("corpus snap: %d worlds, %d failed, %d differ between forward and deferred + culled, %d show something\n",
+           worlds, failed, mismatched, with_content);
     assert_true(worlds > 300);
+    /* 259 of 357 have content at 80x60 (the others are empty or of one
+     * colour by design, or made of what the runtime does not draw yet:
+     * Inline, Text, Background images): a renderer that draws nothing, or
+     * black, fails here */
+    assert_true(with_content > 250);
     assert_int_equal(failed, 0);
     assert_int_equal(mismatched, 0);
 }

@@ -1,7 +1,7 @@
 /* The OpenImageIO shim (src/render/image_io.h): PNG round trip, file
  * determinism within and across processes, the PNG chunks written, error
  * paths, and reads of hand-built PNGs (grey, RGBA with straight alpha,
- * 16-bit). Prints, without asserting, the time of a 640x480 write.
+ * 16-bit), and frame-sized images written and read back.
  *
  * Run as `test_image_io --write PATH` it only writes the reference image
  * (the cross-process determinism check runs itself that way). */
@@ -17,7 +17,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <zlib.h>
@@ -465,17 +464,13 @@ static void test_read_16bit(void **state) {
     free(px);
 }
 
-static double now_ms(void) {
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec / 1e6;
-}
-
-/* Not asserted: the numbers are for the lead's notes. Two images, one
- * like a render (smooth shading, flat background), one of noise. */
-static void test_timing_640x480(void **state) {
+/* Frame-sized images survive a write and a read byte for byte: one like
+ * a render (smooth shading, flat background), one of noise, which does
+ * not compress (its file is the larger). Their write time is a
+ * benchmark's (bench_snap's full snapshot), not a test's. */
+static void test_png_640x480_round_trip(void **state) {
     (void)state;
-    enum { W = 640, H = 480, REPS = 10 };
+    enum { W = 640, H = 480 };
     unsigned char *smooth = malloc((size_t)W * H * 3), *noise = malloc((size_t)W * H * 3);
     assert_non_null(smooth);
     assert_non_null(noise);
@@ -494,27 +489,26 @@ static void test_timing_640x480(void **state) {
             }
         }
     char p[4200];
-    path_in_tmp(p, sizeof p, "timing.png");
+    path_in_tmp(p, sizeof p, "frame.png");
     char err[512];
-    const char *names[2] = {"smooth", "noise"};
     unsigned char *imgs[2] = {smooth, noise};
+    size_t bytes[2];
     for (int i = 0; i < 2; i++) {
-        double best = 1e30, total = 0;
-        for (int k = 0; k < REPS; k++) {
-            double t0 = now_ms();
-            if (!image_write_png_rgb8(p, imgs[i], W, H, err, sizeof err))
-                fail_msg("%s", err);
-            double t = now_ms() - t0;
-            total += t;
-            if (t < best)
-                best = t;
-        }
-        size_t n = 0;
-        unsigned char *d = slurp(p, &n);
+        if (!image_write_png_rgb8(p, imgs[i], W, H, err, sizeof err))
+            fail_msg("%s", err);
+        unsigned char *d = slurp(p, &bytes[i]);
         free(d);
-        print_message("640x480 PNG write (%s): best %.2f ms, mean %.2f ms over %d, %zu bytes\n",
-                      names[i], best, total / REPS, REPS, n);
+        unsigned char *back = NULL;
+        int w = 0, h = 0, c = 0;
+        if (!image_read_u8(p, &back, &w, &h, &c, err, sizeof err))
+            fail_msg("%s", err);
+        assert_int_equal(w, W);
+        assert_int_equal(h, H);
+        assert_int_equal(c, 3);
+        assert_memory_equal(back, imgs[i], (size_t)W * H * 3);
+        free(back);
     }
+    assert_true(bytes[0] < bytes[1] / 4);
     free(smooth);
     free(noise);
 }
@@ -534,7 +528,7 @@ static int remove_tmpdir(void **state) {
         "ref.png", "chunks.png", "det_a.png", "det_b.png", "proc_a.png", "proc_b.png",
         "ext.png", "ext.tif", "bad.png", "not_an_image.txt", "fake.png", "whole.png",
         "truncated.png", "empty.png", "grey.png", "rgba.png", "grey_alpha.png", "rgb16.png",
-        "timing.png",
+        "frame.png",
     };
     char p[4200];
     for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
@@ -567,7 +561,7 @@ int main(int argc, char **argv) {
         cmocka_unit_test(test_read_grey),
         cmocka_unit_test(test_read_rgba_straight_alpha),
         cmocka_unit_test(test_read_16bit),
-        cmocka_unit_test(test_timing_640x480),
+        cmocka_unit_test(test_png_640x480_round_trip),
     };
     return cmocka_run_group_tests(tests, make_tmpdir, remove_tmpdir);
 }
