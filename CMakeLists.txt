@@ -36,6 +36,7 @@ add_library(vrml_core STATIC
   src/core/resource.c
   src/core/scene.c
   src/core/value.c
+  src/core/value_print.c
   src/core/writer.c)
 target_link_libraries(vrml_core PUBLIC ZLIB::ZLIB m)
 

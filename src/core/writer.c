@@ -1,27 +1,11 @@
 /* Canonical VRML97 writer. See writer.h. */
 #include "writer.h"
 
+#include "value_print.h"
+
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
-
-void format_float(float f, char *buf, size_t n)
-{
-    for (int prec = 6; prec <= 9; prec++) {
-        snprintf(buf, n, "%.*g", prec, (double)f);
-        if (strtof(buf, NULL) == f)
-            return;
-    }
-}
-
-void format_double(double d, char *buf, size_t n)
-{
-    for (int prec = 15; prec <= 17; prec++) {
-        snprintf(buf, n, "%.*g", prec, d);
-        if (strtod(buf, NULL) == d)
-            return;
-    }
-}
 
 /* Output with a pointer set of the nodes already written (for USE). */
 typedef struct {
@@ -72,50 +56,6 @@ static void indent(Writer *w, int depth)
         fputs("  ", w->out);
 }
 
-static void put_string(FILE *out, const char *s)
-{
-    fputc('"', out);
-    for (; *s; s++) {
-        if (*s == '"' || *s == '\\')
-            fputc('\\', out);
-        fputc(*s, out);
-    }
-    fputc('"', out);
-}
-
-static void put_floats(FILE *out, const float *f, int n)
-{
-    char buf[32];
-    for (int k = 0; k < n; k++) {
-        format_float(f[k], buf, sizeof buf);
-        if (k)
-            fputc(' ', out);
-        fputs(buf, out);
-    }
-}
-
-static void put_image(FILE *out, const Image *img)
-{
-    fprintf(out, "%d %d %d", img->width, img->height, img->components);
-    int digits = img->components ? img->components * 2 : 1;
-    size_t n = (size_t)img->width * (size_t)img->height;
-    for (size_t k = 0; k < n; k++)
-        fprintf(out, " 0x%0*X", digits, (unsigned)img->pixels[k]);
-}
-
-/* One SF element of a non-node type at p. */
-static void put_element(FILE *out, ValueType et, const void *p)
-{
-    char buf[40];
-    switch (et) {
-    case VT_SFBool: fputs(*(const bool *)p ? "TRUE" : "FALSE", out); break;
-    case VT_SFInt32: fprintf(out, "%d", (int)*(const int32_t *)p); break;
-    case VT_SFTime: format_double(*(const double *)p, buf, sizeof buf); fputs(buf, out); break;
-    case VT_SFString: put_string(out, *(char *const *)p ? *(char *const *)p : ""); break;
-    default: put_floats(out, p, value_type_float_count(et)); break;
-    }
-}
-
 static void write_node(Writer *w, const Node *n, int depth);
 
 /* The value of a field, after "name ". */
@@ -128,9 +68,6 @@ static void write_value(Writer *w, const Value *v, int depth)
             write_node(w, v->u.node, depth);
         else
             fputs("NULL", out);
-        return;
-    case VT_SFImage:
-        put_image(out, &v->u.img);
         return;
     case VT_MFNode: {
         Node *const *ns = v->u.mf.data;
@@ -149,35 +86,8 @@ static void write_value(Writer *w, const Value *v, int depth)
         return;
     }
     default:
-        break;
-    }
-    if (!value_type_is_mf(v->type)) {
-        put_element(out, v->type, &v->u);
+        value_print(out, v, &(ValuePrinter){ VALUE_VRML, depth, NULL, NULL });
         return;
-    }
-    ValueType et = value_type_element(v->type);
-    size_t es = value_mf_element_size(v->type);
-    const char *data = v->u.mf.data;
-    if (v->u.mf.count == 0) {
-        fputs("[]", out);
-        return;
-    }
-    /* short values on one line, long ones eight elements a line */
-    bool wrap = v->u.mf.count > 8;
-    fputs(wrap ? "[\n" : "[ ", out);
-    for (size_t k = 0; k < v->u.mf.count; k++) {
-        if (wrap && k % 8 == 0)
-            indent(w, depth + 1);
-        put_element(out, et, data + k * es);
-        if (k + 1 < v->u.mf.count)
-            fputs(wrap && k % 8 == 7 ? ",\n" : ", ", out);
-    }
-    if (wrap) {
-        fputc('\n', out);
-        indent(w, depth);
-        fputc(']', out);
-    } else {
-        fputs(" ]", out);
     }
 }
 

@@ -16,8 +16,4 @@
 /* Returns false on an output error. */
 bool vrml_write(const Scene *s, FILE *out);
 
-/* The shortest round-trip text of a float / double. */
-void format_float(float f, char *buf, size_t n);
-void format_double(double d, char *buf, size_t n);
-
 #endif

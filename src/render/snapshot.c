@@ -7,25 +7,14 @@
 #include "image_io.h"
 #include "renderer.h"
 #include "light_params.h"
+#include "../core/value_print.h"
 #include "sha256.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-static void json_string(FILE *out, const char *s)
-{
-    fputc('"', out);
-    for (const unsigned char *p = (const unsigned char *)(s ? s : ""); *p; p++) {
-        if (*p == '"' || *p == '\\')
-            fprintf(out, "\\%c", *p);
-        else if (*p < 0x20)
-            fprintf(out, "\\u%04x", *p);
-        else
-            fputc(*p, out);
-    }
-    fputc('"', out);
-}
+static void json_string(FILE *out, const char *s) { value_print_string(out, s, VALUE_JSON); }
 
 static void json_number(FILE *out, double v)
 {
@@ -35,70 +24,11 @@ static void json_number(FILE *out, double v)
         fputs("null", out); /* JSON has no inf or NaN */
 }
 
-static void json_floats(FILE *out, const float *f, int n)
-{
-    if (n == 1) {
-        json_number(out, f[0]);
-        return;
-    }
-    fputc('[', out);
-    for (int k = 0; k < n; k++) {
-        if (k)
-            fputc(',', out);
-        json_number(out, f[k]);
-    }
-    fputc(']', out);
-}
-
-static void json_element(FILE *out, World *w, ValueType et, const void *p)
-{
-    switch (et) {
-    case VT_SFBool: fputs(*(const bool *)p ? "true" : "false", out); return;
-    case VT_SFInt32: fprintf(out, "%d", (int)*(const int32_t *)p); return;
-    case VT_SFTime: {
-        double t = *(const double *)p;
-        if (isfinite(t))
-            fprintf(out, "%.6f", t);
-        else
-            fputs("null", out);
-        return;
-    }
-    case VT_SFString: json_string(out, *(char *const *)p); return;
-    case VT_SFNode: {
-        const Node *n = *(Node *const *)p;
-        if (n)
-            json_string(out, world_label(w, n));
-        else
-            fputs("null", out);
-        return;
-    }
-    default: json_floats(out, p, value_type_float_count(et)); return;
-    }
-}
+static const char *label_of(void *w, const Node *n) { return world_label(w, n); }
 
 static void json_value(FILE *out, World *w, const Value *v)
 {
-    if (v->type == VT_SFImage) {
-        const Image *img = &v->u.img;
-        fprintf(out, "[%d,%d,%d", img->width, img->height, img->components);
-        for (size_t k = 0; k < (size_t)img->width * (size_t)img->height; k++)
-            fprintf(out, ",%u", (unsigned)img->pixels[k]);
-        fputc(']', out);
-        return;
-    }
-    if (!value_type_is_mf(v->type)) {
-        json_element(out, w, v->type, &v->u);
-        return;
-    }
-    ValueType et = value_type_element(v->type);
-    size_t es = value_mf_element_size(v->type);
-    fputc('[', out);
-    for (size_t k = 0; k < v->u.mf.count; k++) {
-        if (k)
-            fputc(',', out);
-        json_element(out, w, et, (const char *)v->u.mf.data + k * es);
-    }
-    fputc(']', out);
+    value_print(out, v, &(ValuePrinter){ VALUE_JSON, 0, label_of, w });
 }
 
 static void json_vec3(FILE *out, const double *v)
