@@ -24,6 +24,7 @@ endif()
 find_package(ZLIB REQUIRED)
 
 add_library(vrml_core STATIC
+  src/core/alloc.c
   src/core/diag.c
   src/core/externproto.c
   src/core/lexer.c

@@ -8,6 +8,7 @@
 #define _POSIX_C_SOURCE 200809L /* strtok_r, isatty, fileno */
 
 #include "commands.h"
+#include "../core/alloc.h"
 #include "options.h"
 
 #include "../core/parser.h"
@@ -31,14 +32,8 @@ typedef struct {
 
 static bool add_time(Times *t, double v)
 {
-    if (t->nat == t->cap) {
-        size_t cap = t->cap ? t->cap * 2 : 16;
-        double *a = realloc(t->at, cap * sizeof *a);
-        if (!a)
-            return false;
-        t->at = a;
-        t->cap = cap;
-    }
+    if (!GROW(t->at, t->cap, t->nat + 1, 16))
+        return false;
     t->at[t->nat++] = v;
     return true;
 }

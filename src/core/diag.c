@@ -1,5 +1,6 @@
 /* Diagnostics list. */
 #include "diag.h"
+#include "alloc.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -20,17 +21,6 @@ void diag_free(DiagList *d)
     diag_init(d);
 }
 
-static char *dup_or_null(const char *s)
-{
-    if (!s)
-        return NULL;
-    size_t n = strlen(s) + 1;
-    char *p = malloc(n);
-    if (p)
-        memcpy(p, s, n);
-    return p;
-}
-
 void diag_addv(DiagList *d, DiagSeverity sev, const char *file, int line,
                int col, const char *fmt, va_list ap)
 {
@@ -38,22 +28,16 @@ void diag_addv(DiagList *d, DiagSeverity sev, const char *file, int line,
         d->errors++;
     else if (++d->warnings > d->max_warnings)
         return;
-    if (d->count == d->cap) {
-        size_t cap = d->cap ? d->cap * 2 : 8;
-        Diag *items = realloc(d->items, cap * sizeof *items);
-        if (!items)
-            return; /* counted above, so the outcome is still right */
-        d->items = items;
-        d->cap = cap;
-    }
+    if (!GROW(d->items, d->cap, d->count + 1, 8))
+        return; /* counted above, so the outcome is still right */
     char buf[1024];
     vsnprintf(buf, sizeof buf, fmt, ap);
     Diag *g = &d->items[d->count++];
     g->severity = sev;
-    g->file = dup_or_null(file ? file : "-");
+    g->file = str_dup(file ? file : "-");
     g->line = line;
     g->col = col;
-    g->message = dup_or_null(buf);
+    g->message = str_dup(buf);
 }
 
 void diag_add(DiagList *d, DiagSeverity sev, const char *file, int line,

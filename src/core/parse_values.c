@@ -2,6 +2,7 @@
  * hot path of big worlds: they scan numbers straight from the lexer's
  * buffer into a growing array. */
 #include "parser_internal.h"
+#include "alloc.h"
 
 #include "number_scan.h"
 
@@ -36,15 +37,7 @@ typedef struct {
 
 static bool grow_one(Growing *g)
 {
-    if (g->count < g->cap)
-        return true;
-    size_t cap = g->cap ? g->cap * 2 : 16;
-    char *d = realloc(g->data, cap * g->elem);
-    if (!d)
-        return false;
-    g->data = d;
-    g->cap = cap;
-    return true;
+    return grow_to(&g->data, &g->cap, g->count + 1, g->elem, 16);
 }
 
 /* Hands the array to an MF value, shrunk to its size. */

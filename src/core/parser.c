@@ -3,6 +3,7 @@
  * parse_values.c, EXTERNPROTO resolution in externproto.c, instance
  * expansion in proto.c. */
 #include "parser_internal.h"
+#include "alloc.h"
 
 #include "proto.h"
 #include "resource.h"
@@ -24,15 +25,6 @@ void parse_warning(Parser *P, int line, int col, const char *fmt, ...)
     va_start(ap, fmt);
     diag_addv(P->diags, DIAG_WARNING, P->lx.file, line, col, fmt, ap);
     va_end(ap);
-}
-
-static char *dup_str(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d)
-        memcpy(d, s, n);
-    return d;
 }
 
 static bool oom_at(Parser *P, int line, int col)
@@ -559,7 +551,7 @@ static bool parse_node(Parser *P, const Token *type_tok, const char *def_name, N
     n->is_template = P->template_depth > 0;
     if (def_name) {
         /* named before its body is read: the body may USE or ROUTE it */
-        if (!(n->name = dup_str(def_name)) || !name_map_put(P->defs, def_name, n))
+        if (!(n->name = str_dup(def_name)) || !name_map_put(P->defs, def_name, n))
             return oom_at(P, line, col);
     }
     if (!expect(P, TK_LBRACE, "'{' after the node type"))

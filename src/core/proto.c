@@ -1,5 +1,6 @@
 /* PROTO instance expansion: copy the body, wiring IS (4.8.2). */
 #include "proto.h"
+#include "alloc.h"
 
 #include <stdint.h>
 #include <stdlib.h>
@@ -154,12 +155,10 @@ static Node *copy_node_inner(CopyCtx *c, const Node *t)
         return NULL;
     }
     n = scene_new_node(c->scene, t->type);
-    if (!n || !map_put(&c->map, t, n) || (t->name && !(n->name = malloc(strlen(t->name) + 1)))) {
+    if (!n || !map_put(&c->map, t, n) || (t->name && !(n->name = str_dup(t->name)))) {
         fail(c, "out of memory");
         return NULL;
     }
-    if (t->name)
-        strcpy(n->name, t->name);
     n->line = t->line;
     n->col = t->col;
     n->owner = c->owner;

@@ -1,17 +1,9 @@
 /* Node types and the registry. */
 #include "registry.h"
+#include "alloc.h"
 
 #include <stdlib.h>
 #include <string.h>
-
-static char *dup_str(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d)
-        memcpy(d, s, n);
-    return d;
-}
 
 const char *access_name(Access a)
 {
@@ -65,7 +57,7 @@ NodeType *node_type_new(const char *name, unsigned kinds)
     NodeType *t = calloc(1, sizeof *t);
     if (!t)
         return NULL;
-    t->name = dup_str(name);
+    t->name = str_dup(name);
     if (!t->name) {
         free(t);
         return NULL;
@@ -86,16 +78,10 @@ static const char *const well_known_names[WF_COUNT] = {
 int node_type_add_field(NodeType *t, const char *name, Access access,
                         ValueType type, unsigned allowed, Value *default_value)
 {
-    if (t->field_count == t->field_cap) {
-        int cap = t->field_cap ? t->field_cap * 2 : 8;
-        FieldDef *f = realloc(t->fields, (size_t)cap * sizeof *f);
-        if (!f)
-            return -1;
-        t->fields = f;
-        t->field_cap = cap;
-    }
+    if (!GROW(t->fields, t->field_cap, (size_t)t->field_count + 1, 8))
+        return -1;
     FieldDef *f = &t->fields[t->field_count];
-    f->name = dup_str(name);
+    f->name = str_dup(name);
     if (!f->name)
         return -1;
     f->access = access;
@@ -138,14 +124,8 @@ void registry_free(Registry *r)
 
 bool registry_add(Registry *r, NodeType *t)
 {
-    if (r->count == r->cap) {
-        size_t cap = r->cap ? r->cap * 2 : 64;
-        NodeType **ts = realloc(r->types, cap * sizeof *ts);
-        if (!ts)
-            return false;
-        r->types = ts;
-        r->cap = cap;
-    }
+    if (!GROW(r->types, r->cap, r->count + 1, 64))
+        return false;
     r->types[r->count++] = t;
     return true;
 }

@@ -44,7 +44,8 @@ typedef struct NodeType {
     char *name;                   /* owned */
     unsigned kinds;               /* NK_ mask: where it may stand */
     FieldDef *fields;             /* owned */
-    int field_count, field_cap;
+    int field_count;
+    size_t field_cap;
     int standard_fields;          /* Script: fields before user ones */
     struct ProtoDef *proto;       /* PROTO/EXTERNPROTO types; not owned */
     const struct NodeBehaviour *behaviour;

@@ -1,6 +1,7 @@
 /* Sources of world bytes. zlib's gzread reads plain files transparently
  * and decompresses gzip ones, deciding by the magic bytes. */
 #include "resource.h"
+#include "alloc.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -98,10 +99,9 @@ char *resource_resolve_local(const char *base, const char *ref, char **fragment)
     const char *hash = strchr(ref, '#');
     size_t rlen = hash ? (size_t)(hash - ref) : strlen(ref);
     if (hash) {
-        *fragment = malloc(strlen(hash + 1) + 1);
+        *fragment = str_dup(hash + 1);
         if (!*fragment)
             return NULL;
-        strcpy(*fragment, hash + 1);
     }
     size_t dlen = 0;
     if (ref[0] != '/' && base) {

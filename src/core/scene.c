@@ -1,29 +1,15 @@
 /* The scene: creation and destruction of what it owns. */
 #include "scene.h"
+#include "alloc.h"
 
 #include <stdlib.h>
 #include <string.h>
 
-static char *dup_str(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d)
-        memcpy(d, s, n);
-    return d;
-}
-
 /* Appends p to a growing pointer array. */
 static bool push(void ***items, size_t *count, size_t *cap, void *p)
 {
-    if (*count == *cap) {
-        size_t c = *cap ? *cap * 2 : 16;
-        void **a = realloc(*items, c * sizeof *a);
-        if (!a)
-            return false;
-        *items = a;
-        *cap = c;
-    }
+    if (!grow_to(items, cap, *count + 1, sizeof **items, 16))
+        return false;
     (*items)[(*count)++] = p;
     return true;
 }
@@ -34,7 +20,7 @@ Scene *scene_new(const Registry *registry, const char *url)
     if (!s)
         return NULL;
     s->registry = registry;
-    s->url = dup_str(url ? url : "-");
+    s->url = str_dup(url ? url : "-");
     if (!s->url) {
         free(s);
         return NULL;
@@ -44,14 +30,8 @@ Scene *scene_new(const Registry *registry, const char *url)
 
 bool statements_append(StatementList *l, StatementKind kind, void *item)
 {
-    if (l->count == l->cap) {
-        size_t c = l->cap ? l->cap * 2 : 8;
-        Statement *a = realloc(l->items, c * sizeof *a);
-        if (!a)
-            return false;
-        l->items = a;
-        l->cap = c;
-    }
+    if (!GROW(l->items, l->cap, l->count + 1, 8))
+        return false;
     Statement *st = &l->items[l->count++];
     st->kind = kind;
     if (kind == ST_NODE)

@@ -1,5 +1,6 @@
 /* Field values: names, empty values, copy, equality (spec 5). */
 #include "value.h"
+#include "alloc.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -90,21 +91,12 @@ void value_free(Value *v)
     value_init(v, v->type);
 }
 
-static char *dup_string(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d)
-        memcpy(d, s, n);
-    return d;
-}
-
 bool value_copy(Value *dst, const Value *src)
 {
     *dst = *src;
     switch (src->type) {
     case VT_SFString:
-        dst->u.s = src->u.s ? dup_string(src->u.s) : NULL;
+        dst->u.s = src->u.s ? str_dup(src->u.s) : NULL;
         if (src->u.s && !dst->u.s)
             goto oom;
         return true;
@@ -134,7 +126,7 @@ bool value_copy(Value *dst, const Value *src)
     if (src->type == VT_MFString) {
         char **d = dst->u.mf.data, *const *s = src->u.mf.data;
         for (size_t k = 0; k < src->u.mf.count; k++) {
-            d[k] = dup_string(s[k]);
+            d[k] = str_dup(s[k]);
             if (!d[k]) {
                 dst->u.mf.count = k;
                 value_free(dst);

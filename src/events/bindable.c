@@ -2,6 +2,7 @@
  * first node of each kind in the file is bound when the world starts
  * (rule 4, world_tick's first frame). */
 #include "bindable.h"
+#include "../core/alloc.h"
 
 #include "world_internal.h"
 
@@ -56,14 +57,8 @@ void world_bind(World *w, Node *n, bool bind)
     if (bind) {
         if (top == n)
             return; /* rule 5b: already bound */
-        if (at < 0 && s->count == s->cap) {
-            size_t cap = s->cap ? s->cap * 2 : 4;
-            Node **a = realloc(s->nodes, cap * sizeof *a);
-            if (!a)
-                return;
-            s->nodes = a;
-            s->cap = cap;
-        }
+        if (at < 0 && !GROW(s->nodes, s->cap, s->count + 1, 4))
+            return;
         if (at >= 0) {
             memmove(&s->nodes[at], &s->nodes[at + 1], (s->count - (size_t)at - 1) * sizeof *s->nodes);
             s->count--;

@@ -1,5 +1,6 @@
 /* The event cascade and the frame phases (4.10.3-4.10.5, 4.11). */
 #include "world_internal.h"
+#include "../core/alloc.h"
 
 #include "bindable.h"
 
@@ -137,14 +138,8 @@ static void run_cascade(World *w)
 
 bool world_send(World *w, Node *n, int field, const Value *v, double t)
 {
-    if (w->npending == w->pending_cap) {
-        size_t cap = w->pending_cap ? w->pending_cap * 2 : 16;
-        Pending *p = realloc(w->pending, cap * sizeof *p);
-        if (!p)
-            return false;
-        w->pending = p;
-        w->pending_cap = cap;
-    }
+    if (!GROW(w->pending, w->pending_cap, w->npending + 1, 16))
+        return false;
     /* keep time order; equal times stay in arrival order */
     size_t k = w->npending;
     while (k > 0 && w->pending[k - 1].t > t)
@@ -227,13 +222,7 @@ void world_tick_again(World *w, Node *n)
     for (size_t k = 0; k < w->nagain; k++)
         if (w->again[k] == n)
             return;
-    if (w->nagain == w->again_cap) {
-        size_t cap = w->again_cap ? w->again_cap * 2 : 8;
-        Node **a = realloc(w->again, cap * sizeof *a);
-        if (!a)
-            return;
-        w->again = a;
-        w->again_cap = cap;
-    }
+    if (!GROW(w->again, w->again_cap, w->nagain + 1, 8))
+        return;
     w->again[w->nagain++] = n;
 }

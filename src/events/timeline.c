@@ -1,6 +1,7 @@
 #define _POSIX_C_SOURCE 200809L /* getline */
 /* Timeline files. See timeline.h. */
 #include "timeline.h"
+#include "../core/alloc.h"
 
 #include "../core/parser.h"
 
@@ -68,15 +69,10 @@ static bool parse_nodes(World *w, char *text, ValueType type, Value *out, char *
             free(nodes);
             return false;
         }
-        if (count == cap) {
-            cap = cap ? cap * 2 : 4;
-            Node **g = realloc(nodes, cap * sizeof *g);
-            if (!g) {
-                free(nodes);
-                snprintf(err, n, "out of memory");
-                return false;
-            }
-            nodes = g;
+        if (!GROW(nodes, cap, count + 1, 4)) {
+            free(nodes);
+            snprintf(err, n, "out of memory");
+            return false;
         }
         nodes[count++] = node;
         p = end;
@@ -199,15 +195,10 @@ bool timeline_load(const char *path, World *w, Timeline *out, DiagList *diags)
             ok = false;
             break;
         }
-        if (out->count == items_cap) {
-            items_cap = items_cap ? items_cap * 2 : 16;
-            TimelineEntry *g = realloc(out->items, items_cap * sizeof *g);
-            if (!g) {
-                value_free(&e.value);
-                ok = false;
-                break;
-            }
-            out->items = g;
+        if (!GROW(out->items, items_cap, out->count + 1, 16)) {
+            value_free(&e.value);
+            ok = false;
+            break;
         }
         out->items[out->count++] = e;
     }

@@ -1,5 +1,6 @@
 /* The World: per-node event tables, routes, labels. */
 #include "world_internal.h"
+#include "../core/alloc.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -64,14 +65,8 @@ static bool attach_route(World *w, Route *r)
     for (uint32_t k = 0; k < f->nroutes; k++)
         if (same_route(f->routes[k], r->from, r->from_field, r->to, r->to_field))
             return true; /* redundant: ignored */
-    if (f->nroutes == f->cap) {
-        uint32_t cap = f->cap ? f->cap * 2 : 2;
-        Route **rs = realloc(f->routes, cap * sizeof *rs);
-        if (!rs)
-            return false;
-        f->routes = rs;
-        f->cap = cap;
-    }
+    if (!GROW(f->routes, f->cap, f->nroutes + 1, 2))
+        return false;
     f->routes[f->nroutes++] = r;
     return true;
 }
@@ -226,15 +221,9 @@ bool world_add_route(World *w, Node *from, int from_field, Node *to, int to_fiel
     if (!r)
         return false;
     *r = (Route){ from, from_field, to, to_field, 0, 0 };
-    if (w->nown == w->own_cap) {
-        size_t cap = w->own_cap ? w->own_cap * 2 : 8;
-        Route **rs = realloc(w->own_routes, cap * sizeof *rs);
-        if (!rs) {
-            free(r);
-            return false;
-        }
-        w->own_routes = rs;
-        w->own_cap = cap;
+    if (!GROW(w->own_routes, w->own_cap, w->nown + 1, 8)) {
+        free(r);
+        return false;
     }
     w->own_routes[w->nown++] = r;
     return attach_route(w, r);
@@ -274,10 +263,9 @@ const char *world_label(World *w, const Node *n)
             r->serial = next_serial(w, n->type->name);
         snprintf(buf, sizeof buf, "%s#%u", n->type->name, r->serial);
     }
-    r->label = malloc(strlen(buf) + 1);
+    r->label = str_dup(buf);
     if (!r->label)
         return "?";
-    strcpy(r->label, buf);
     return r->label;
 }
 

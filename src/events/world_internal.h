@@ -14,7 +14,7 @@ typedef struct { Node *node; int field; } Target;
 /* Per field of a node, once it takes part in events. */
 typedef struct {
     Route **routes;          /* outgoing, in the order they were made */
-    uint32_t nroutes, cap;
+    size_t nroutes, cap;
     Target *down;            /* PROTO interface -> inner eventIns (IS) */
     uint32_t ndown;
     Target *up;              /* inner eventOut -> PROTO interface eventOut */

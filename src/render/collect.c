@@ -1,5 +1,6 @@
 /* The scene walk that prepares a frame. See collect.h. */
 #include "collect.h"
+#include "../core/alloc.h"
 
 #include "../nodes/catalog.h"
 #include <math.h>
@@ -20,21 +21,6 @@ const Value *node_field(const Node *n, const char *name)
 }
 
 static bool is_type(const Node *n, StandardNode type) { return n->type->standard == (int)type; }
-
-static bool grow(void **items, size_t *cap, size_t need, size_t size)
-{
-    if (need <= *cap)
-        return true;
-    size_t c = *cap ? *cap * 2 : 64;
-    while (c < need)
-        c *= 2;
-    void *p = realloc(*items, c * size);
-    if (!p)
-        return false;
-    *items = p;
-    *cap = c;
-    return true;
-}
 
 /* 6.52: P' = T C R SR S -SR -C P */
 static void transform_matrix(const Node *n, Mat4 *m)
@@ -90,8 +76,8 @@ static void walk_children(Walk *w, const Value *children, const Mat4 *m)
         if (!c || !is_type(c, STANDARD_DirectionalLight))
             continue;
         Frame *f = w->f;
-        if (!grow((void **)&f->lights, &f->lights_cap, f->nlights + 1, sizeof *f->lights) ||
-            !grow((void **)&w->stack, &w->stack_cap, w->depth + 1, sizeof *w->stack)) {
+        if (!GROW(f->lights, f->lights_cap, f->nlights + 1, 64) ||
+            !GROW(w->stack, w->stack_cap, w->depth + 1, 64)) {
             w->ok = false;
             return;
         }
@@ -110,8 +96,8 @@ static void walk_shape(Walk *w, const Node *n, const Mat4 *m)
     if (!geometry || !w->viewer_known)
         return;
     Frame *f = w->f;
-    if (!grow((void **)&f->items, &f->cap, f->count + 1, sizeof *f->items) ||
-        !grow((void **)&f->scope_ids, &f->scope_cap, f->nscope + w->depth, sizeof *f->scope_ids)) {
+    if (!GROW(f->items, f->cap, f->count + 1, 64) ||
+        !GROW(f->scope_ids, f->scope_cap, f->nscope + w->depth, 64)) {
         w->ok = false;
         return;
     }
@@ -249,7 +235,7 @@ static void walk_node(Walk *w, const Node *raw, const Mat4 *parent)
         walk_shape(w, n, &m);
     } else if (is_type(n, STANDARD_PointLight) || is_type(n, STANDARD_SpotLight)) {
         if (w->viewer_known) {
-            if (!grow((void **)&f->lights, &f->lights_cap, f->nlights + 1, sizeof *f->lights))
+            if (!GROW(f->lights, f->lights_cap, f->nlights + 1, 64))
                 w->ok = false;
             else
                 f->lights[f->nlights++] = (LightItem){ n, m };

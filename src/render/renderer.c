@@ -1,5 +1,6 @@
 /* The renderer: shader programs, the mesh cache, uniforms per shape. */
 #include "renderer.h"
+#include "../core/alloc.h"
 
 #include "../nodes/catalog.h"
 #include "../nodes/mesh.h"
@@ -361,15 +362,9 @@ static GpuMesh *mesh_for(Renderer *r, const Node *g)
     if (!mesh_build(g, &m))
         return NULL;
     if (!slot) {
-        if (r->nmeshes == r->meshes_cap) {
-            size_t cap = r->meshes_cap ? r->meshes_cap * 2 : 64;
-            GpuMesh *a = realloc(r->meshes, cap * sizeof *a);
-            if (!a) {
-                mesh_free(&m);
-                return NULL;
-            }
-            r->meshes = a;
-            r->meshes_cap = cap;
+        if (!GROW(r->meshes, r->meshes_cap, r->nmeshes + 1, 64)) {
+            mesh_free(&m);
+            return NULL;
         }
         slot = &r->meshes[r->nmeshes++];
         slot->geometry = g;
@@ -568,14 +563,8 @@ static GpuTexture *texture_for(Renderer *r, const Node *t, const char *base)
             g = &r->textures[k];
             glDeleteTextures(1, &g->id);
         }
-    if (!g && r->ntextures == r->textures_cap) {
-        size_t cap = r->textures_cap ? r->textures_cap * 2 : 16;
-        GpuTexture *a = realloc(r->textures, cap * sizeof *a);
-        if (!a)
-            return NULL;
-        r->textures = a;
-        r->textures_cap = cap;
-    }
+    if (!g && !GROW(r->textures, r->textures_cap, r->ntextures + 1, 16))
+        return NULL;
     if (!g)
         g = &r->textures[r->ntextures++];
     TexturePixels tp = { NULL, 0, 0, 0 };
@@ -1054,15 +1043,9 @@ static GpuBatch *batch_for(Renderer *r, const Draw *draws, size_t n)
     free(parts);
     if (!ok)
         return NULL;
-    if (r->nbatches == r->batches_cap) {
-        size_t cap = r->batches_cap ? r->batches_cap * 2 : 8;
-        GpuBatch *a = realloc(r->batches, cap * sizeof *a);
-        if (!a) {
-            batch_data_free(&data);
-            return NULL;
-        }
-        r->batches = a;
-        r->batches_cap = cap;
+    if (!GROW(r->batches, r->batches_cap, r->nbatches + 1, 8)) {
+        batch_data_free(&data);
+        return NULL;
     }
     GpuBatch *b = &r->batches[r->nbatches++];
     memset(b, 0, sizeof *b);
