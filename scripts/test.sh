@@ -2,7 +2,8 @@
 # The whole test suite, as CI runs it: install, then three builds.
 #  1. -Wall -Wextra -Werror, all tests under ctest;
 #  2. ASan+UBSan, all tests again;
-#  3. clang libFuzzer target on the parser, 60 s (in the fuzz build).
+#  3. the clang libFuzzer targets (parser; world and meshes), 60 s each,
+#     side by side (in the fuzz build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
@@ -18,4 +19,4 @@ cmake --build build-asan -j"$jobs"
 
 CC=clang-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVRML_WERROR=ON -DVRML_FUZZ=ON > /dev/null
 cmake --build build-fuzz -j"$jobs"
-(cd build-fuzz && ctest --output-on-failure -R fuzz)
+(cd build-fuzz && ctest --output-on-failure -R fuzz -j2)

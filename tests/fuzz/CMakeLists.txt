@@ -1,5 +1,6 @@
-# libFuzzer target for the parser and the canonical writer (fuzz_parser.c),
-# and the ctest that runs it for a bounded time (run_fuzz.sh).
+# libFuzzer targets: the parser and the canonical writer (fuzz_parser.c);
+# the event model and the geometry builders after a parse (fuzz_world.c);
+# and the ctests that run each for a bounded time (run_fuzz.sh).
 #
 # Added from tests/CMakeLists.txt when -DVRML_FUZZ=ON and the compiler is
 # clang (clang ships libFuzzer and the sanitizers), e.g.
@@ -12,7 +13,7 @@ endif()
 
 set(VRML_FUZZ_CORPUS "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH
     "Folder whose .wrl/.wrz/.gz files seed the fuzzer (read only)")
-set(VRML_FUZZ_SECONDS 60 CACHE STRING "How long the fuzz_parser ctest fuzzes")
+set(VRML_FUZZ_SECONDS 60 CACHE STRING "How long each fuzz ctest fuzzes")
 
 # The library is compiled again, here, with the fuzzer's coverage
 # instrumentation and the sanitizers: the vrml_core / vrml_events /
@@ -28,25 +29,24 @@ file(GLOB VRML_FUZZ_LIB_SOURCES CONFIGURE_DEPENDS
 set(VRML_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined
     -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
 
-add_executable(fuzz_parser
-  fuzz_parser.c
-  ${VRML_FUZZ_LIB_SOURCES})
-target_compile_options(fuzz_parser PRIVATE ${VRML_FUZZ_FLAGS})
 # A tenth of the expansion bound: an exploding PROTO then fails in well
 # under libFuzzer's 10 s timeout, even twice (the round trip) under ASan.
-target_compile_definitions(fuzz_parser PRIVATE SCENE_MAX_EXPANDED_NODES=100000)
 # --wrap=gzopen: the harness's gzopen fails, so EXTERNPROTO URLs in the
 # input cannot read files (see fuzz_parser.c).
-target_link_options(fuzz_parser PRIVATE ${VRML_FUZZ_FLAGS} -Wl,--wrap=gzopen)
-target_link_libraries(fuzz_parser PRIVATE ZLIB::ZLIB m)
-
-add_test(NAME fuzz_parser_60s
-  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh"
-          "$<TARGET_FILE:fuzz_parser>" "${VRML_FUZZ_CORPUS}"
-          "${CMAKE_CURRENT_SOURCE_DIR}/vrml.dict" "${VRML_FUZZ_SECONDS}")
 # fuzzing time, plus loading the seeds and libFuzzer's own shutdown
 math(EXPR VRML_FUZZ_TEST_TIMEOUT "${VRML_FUZZ_SECONDS} + 120")
-set_tests_properties(fuzz_parser_60s PROPERTIES
-  TIMEOUT ${VRML_FUZZ_TEST_TIMEOUT}
-  SKIP_RETURN_CODE 125   # run_fuzz.sh: the corpus folder is missing
-  LABELS fuzz)
+foreach(target fuzz_parser fuzz_world)
+  add_executable(${target} ${target}.c ${VRML_FUZZ_LIB_SOURCES})
+  target_compile_options(${target} PRIVATE ${VRML_FUZZ_FLAGS})
+  target_compile_definitions(${target} PRIVATE SCENE_MAX_EXPANDED_NODES=100000)
+  target_link_options(${target} PRIVATE ${VRML_FUZZ_FLAGS} -Wl,--wrap=gzopen)
+  target_link_libraries(${target} PRIVATE ZLIB::ZLIB m)
+  add_test(NAME ${target}_${VRML_FUZZ_SECONDS}s
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh"
+            "$<TARGET_FILE:${target}>" "${VRML_FUZZ_CORPUS}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/vrml.dict" "${VRML_FUZZ_SECONDS}")
+  set_tests_properties(${target}_${VRML_FUZZ_SECONDS}s PROPERTIES
+    TIMEOUT ${VRML_FUZZ_TEST_TIMEOUT}
+    SKIP_RETURN_CODE 125   # run_fuzz.sh: the corpus folder is missing
+    LABELS fuzz)
+endforeach()
