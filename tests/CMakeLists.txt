@@ -71,3 +71,9 @@ set_tests_properties(test_render test_render_nodes test_animated test_geometry_e
 if(VRML_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# `ctest -L fast`: the unit tests and golden traces, a few seconds, for
+# the edit loop (no corpus, no GL). CI runs everything.
+set_tests_properties(test_catalog_spec test_parser test_numbers test_writer test_events test_mesh
+  worlds_check golden_traces timeline_errors test_lighting test_sha256 test_cull
+  PROPERTIES LABELS fast)
