@@ -28,6 +28,9 @@ vrml_unit_test(test_numbers)
 vrml_unit_test(test_writer)
 vrml_unit_test(test_events)
 vrml_unit_test(test_mesh)
+vrml_unit_test(test_small_stack)
+find_package(Threads REQUIRED)
+target_link_libraries(test_small_stack PRIVATE Threads::Threads)
 add_test(NAME worlds_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/worlds_check.sh
          $<TARGET_FILE:vrml> ${PROJECT_SOURCE_DIR}/worlds)
 add_test(NAME golden_traces COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/events/run_golden.sh
@@ -74,6 +77,6 @@ endif()
 
 # `ctest -L fast`: the unit tests and golden traces, a few seconds, for
 # the edit loop (no corpus, no GL). CI runs everything.
-set_tests_properties(test_catalog_spec test_parser test_numbers test_writer test_events test_mesh
+set_tests_properties(test_catalog_spec test_parser test_numbers test_writer test_events test_mesh test_small_stack
   worlds_check golden_traces timeline_errors test_lighting test_sha256 test_cull
   PROPERTIES LABELS fast)

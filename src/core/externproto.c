@@ -88,7 +88,7 @@ static ProtoDef *load_file(Parser *P, const char *path, const char *fragment, ch
     }
     DiagList sub;
     diag_init(&sub);
-    Scene *s = parse_file_chained(P->reg, path, &sub, P->chain);
+    Scene *s = parse_file_chained(P->reg, path, &sub, P->chain, P->nesting);
     if (!s) {
         const Diag *d = NULL;
         for (size_t k = 0; k < sub.count && !d; k++)

@@ -82,20 +82,34 @@ static bool interface_conflicts(const NodeType *t, const char *name, Access acc)
     if (acc != ACC_EVENTIN && node_type_event(t, name, false, &a) >= 0 && a == ACC_EVENTOUT)
         return true;
     if (acc == ACC_EXPOSED) {
+        /* an eventIn set_NAME or an eventOut NAME_changed */
         size_t n = strlen(name);
-        char buf[LEX_TOKEN_MAX + 16];
-        if (n > LEX_TOKEN_MAX)
-            return false;
-        snprintf(buf, sizeof buf, "set_%s", name);
-        int k = node_type_field(t, buf);
-        if (k >= 0 && t->fields[k].access == ACC_EVENTIN)
-            return true;
-        snprintf(buf, sizeof buf, "%s_changed", name);
-        k = node_type_field(t, buf);
-        if (k >= 0 && t->fields[k].access == ACC_EVENTOUT)
-            return true;
+        for (int k = 0; k < t->field_count; k++) {
+            const FieldDef *f = &t->fields[k];
+            size_t fl = strlen(f->name);
+            if (f->access == ACC_EVENTIN && fl == n + 4 && strncmp(f->name, "set_", 4) == 0 &&
+                strcmp(f->name + 4, name) == 0)
+                return true;
+            if (f->access == ACC_EVENTOUT && fl == n + 8 && strncmp(f->name, name, n) == 0 &&
+                strcmp(f->name + n, "_changed") == 0)
+                return true;
+        }
     }
     return false;
+}
+
+/* "OWNER.FIELD" for messages, on the heap (names may be 4 KB long and the
+ * parser's frames recurse; DESIGN: the parser fits a small stack). */
+static char *where_name(const char *owner, const char *field)
+{
+    size_t a = strlen(owner), b = strlen(field);
+    char *w = malloc(a + b + 2);
+    if (w) {
+        memcpy(w, owner, a);
+        w[a] = '.';
+        memcpy(w + a + 1, field, b + 1);
+    }
+    return w;
 }
 
 static bool parse_access(const char *w, Access *a)
@@ -132,8 +146,9 @@ static int parse_declaration(Parser *P, NodeType *t, Access acc, bool with_value
         return oom_at(P, nt.line, nt.col), -1;
     if (with_value && (acc == ACC_FIELD || acc == ACC_EXPOSED)) {
         /* defaults are templates in a DEF and PROTO scope of their own */
-        char where[256];
-        snprintf(where, sizeof where, "%s.%s", owner, t->fields[k].name);
+        char *where = where_name(owner, t->fields[k].name);
+        if (!where)
+            return oom_at(P, nt.line, nt.col), -1;
         NameMap defs, *saved_defs = P->defs;
         ProtoScope scope = { .parent = P->protos }, *saved_protos = P->protos;
         name_map_init(&defs);
@@ -142,6 +157,7 @@ static int parse_declaration(Parser *P, NodeType *t, Access acc, bool with_value
         P->protos = &scope;
         P->template_depth++;
         bool ok = parse_field_value(P, type, &t->fields[k].default_value, NK_ANY, where);
+        free(where);
         P->template_depth--;
         P->defs = saved_defs;
         P->protos = saved_protos;
@@ -268,18 +284,33 @@ static bool parse_externproto(Parser *P, StatementList *out, const Token *kw)
 
 /* ROUTE a.eventOut TO b.eventIn (4.10.2): both ends exist, an eventOut or
  * exposedField to an eventIn or exposedField, and the types are equal. */
+static bool route_ends(Parser *P, Route **out, char *names[3]);
+
 static bool parse_route(Parser *P, Route **out)
 {
+    /* token text lives until the next token: the three names are copied,
+     * to the heap (4 KB each, in a recursive parser) */
+    char *names[3] = { NULL, NULL, NULL };
+    bool ok = route_ends(P, out, names);
+    for (int k = 0; k < 3; k++)
+        free(names[k]);
+    return ok;
+}
+
+/* names[0..2]: the from node, its eventOut, the to node, as read. */
+static bool route_ends(Parser *P, Route **out, char *names[3])
+{
     Token from, fo, to_kw, to, ti;
-    /* token text lives until the next token: names are copied at once */
-    char from_name[LEX_TOKEN_MAX + 1], fo_name[LEX_TOKEN_MAX + 1];
     if (!expect_id(P, &from, "a node name after ROUTE"))
         return false;
-    memcpy(from_name, from.text, from.len + 1);
+    if (!(names[0] = str_dup(from.text)))
+        return oom_at(P, from.line, from.col);
     if (!expect(P, TK_PERIOD, "'.' after the node name") ||
         !expect_id(P, &fo, "an eventOut name"))
         return false;
-    memcpy(fo_name, fo.text, fo.len + 1);
+    if (!(names[1] = str_dup(fo.text)))
+        return oom_at(P, fo.line, fo.col);
+    const char *from_name = names[0], *fo_name = names[1];
     if (!expect_id(P, &to_kw, "TO"))
         return false;
     if (strcmp(to_kw.text, "TO") != 0) {
@@ -302,8 +333,9 @@ static bool parse_route(Parser *P, Route **out)
     }
     if (!expect_id(P, &to, "a node name after TO"))
         return false;
-    char to_name[LEX_TOKEN_MAX + 1];
-    memcpy(to_name, to.text, to.len + 1);
+    if (!(names[2] = str_dup(to.text)))
+        return oom_at(P, to.line, to.col);
+    const char *to_name = names[2];
     if (!expect(P, TK_PERIOD, "'.' after the node name") ||
         !expect_id(P, &ti, "an eventIn name"))
         return false;
@@ -409,9 +441,12 @@ static bool parse_script_declaration(Parser *P, Node *n, const Token *kw, Access
         return add_is(P, n, k, acc, &is_tok);
     }
     if (acc == ACC_FIELD) {
-        char where[300];
-        snprintf(where, sizeof where, "Script.%s", t->fields[k].name);
-        if (!parse_field_value(P, t->fields[k].type, &n->values[k], NK_ANY, where))
+        char *where = where_name("Script", t->fields[k].name);
+        bool ok = where && parse_field_value(P, t->fields[k].type, &n->values[k], NK_ANY, where);
+        free(where);
+        if (!where)
+            return oom_at(P, kw->line, kw->col);
+        if (!ok)
             return false;
         /* the declared value is this Script's own default, for printing */
         value_free(&t->fields[k].default_value);
@@ -464,17 +499,16 @@ static bool parse_node_body(Parser *P, Node *n, bool *set)
                 return false;
             continue;
         }
-        char name[LEX_TOKEN_MAX + 1];
-        memcpy(name, t.text, t.len + 1);
-        int k = node_type_field(n->type, name);
+        /* looked up before the next token (t.text is the lexer's) */
+        int k = node_type_field(n->type, t.text);
         Access used = k >= 0 ? n->type->fields[k].access : ACC_FIELD;
         if (k < 0) {
-            k = node_type_event(n->type, name, true, &used);
+            k = node_type_event(n->type, t.text, true, &used);
             if (k < 0)
-                k = node_type_event(n->type, name, false, &used);
+                k = node_type_event(n->type, t.text, false, &used);
         }
         if (k < 0) {
-            parse_error(P, t.line, t.col, "unknown field '%s' in %s", name, tname);
+            parse_error(P, t.line, t.col, "unknown field '%s' in %s", t.text, tname);
             return false;
         }
         if (lex_peek_word(&P->lx, "IS")) {
@@ -489,10 +523,13 @@ static bool parse_node_body(Parser *P, Node *n, bool *set)
                                                           : "IS after an eventOut (an eventOut takes no value)");
             return false;
         }
-        char where[LEX_TOKEN_MAX + 128];
-        snprintf(where, sizeof where, "%s.%s", tname, name);
         const FieldDef *f = &n->type->fields[k];
-        if (!parse_field_value(P, f->type, &n->values[k], f->allowed_kinds, where))
+        char *where = where_name(tname, f->name);
+        bool ok = where && parse_field_value(P, f->type, &n->values[k], f->allowed_kinds, where);
+        free(where);
+        if (!where)
+            return oom_at(P, t.line, t.col);
+        if (!ok)
             return false;
         if (set)
             set[k] = true;
@@ -524,10 +561,12 @@ static const NodeType *script_type(Parser *P, const NodeType *base, int line, in
     return t;
 }
 
-static bool parse_node(Parser *P, const Token *type_tok, const char *def_name, Node **out)
+/* def_name: the DEF name (malloc'd, taken), or NULL. */
+static bool parse_node(Parser *P, const Token *type_tok, char *def_name, Node **out)
 {
     if (P->nesting >= PARSE_MAX_NESTING) {
         parse_error(P, type_tok->line, type_tok->col, "nesting deeper than %d levels", PARSE_MAX_NESTING);
+        free(def_name);
         return false;
     }
     int line = type_tok->line, col = type_tok->col;
@@ -539,19 +578,25 @@ static bool parse_node(Parser *P, const Token *type_tok, const char *def_name, N
         type = registry_find(P->reg, type_tok->text);
     if (!type) {
         parse_error(P, line, col, "unknown node type '%s'", type_tok->text);
+        free(def_name);
         return false;
     }
-    if (!p && strcmp(type->name, "Script") == 0 && !(type = script_type(P, type, line, col)))
+    if (!p && strcmp(type->name, "Script") == 0 && !(type = script_type(P, type, line, col))) {
+        free(def_name);
         return false;
+    }
     Node *n = scene_new_node(P->scene, type);
-    if (!n)
+    if (!n) {
+        free(def_name);
         return oom_at(P, line, col);
+    }
     n->line = line;
     n->col = col;
     n->is_template = P->template_depth > 0;
     if (def_name) {
         /* named before its body is read: the body may USE or ROUTE it */
-        if (!(n->name = str_dup(def_name)) || !name_map_put(P->defs, def_name, n))
+        n->name = def_name;
+        if (!name_map_put(P->defs, def_name, n))
             return oom_at(P, line, col);
     }
     if (!expect(P, TK_LBRACE, "'{' after the node type"))
@@ -578,10 +623,13 @@ bool parse_node_statement(Parser *P, const Token *t, Node **out)
         Token nt, tt;
         if (!expect_id(P, &nt, "a node name after DEF"))
             return false;
-        char name[LEX_TOKEN_MAX + 1];
-        memcpy(name, nt.text, nt.len + 1);
-        if (!expect_id(P, &tt, "a node type after the DEF name"))
+        char *name = str_dup(nt.text); /* the node's, from here */
+        if (!name)
+            return oom_at(P, nt.line, nt.col);
+        if (!expect_id(P, &tt, "a node type after the DEF name")) {
+            free(name);
             return false;
+        }
         return parse_node(P, &tt, name, out);
     }
     if (strcmp(t->text, "USE") == 0) {
@@ -653,7 +701,7 @@ static bool parse_statements(Parser *P, StatementList *out, bool in_body, const 
 }
 
 static Scene *parse_source(const Registry *reg, const char *name, Source *src,
-                           DiagList *diags, const LoadChain *parent)
+                           DiagList *diags, const LoadChain *parent, int nesting)
 {
     Scene *scene = scene_new(reg, name);
     Parser P;
@@ -675,6 +723,7 @@ static Scene *parse_source(const Registry *reg, const char *name, Source *src,
     P.defs = &defs;
     P.protos = &protos;
     P.chain = &chain;
+    P.nesting = nesting;
     size_t errors_before = diags->errors;
     bool ok = lex_header(&P.lx) && parse_statements(&P, &scene->statements, false, "file");
     if (diags->errors > errors_before)
@@ -690,7 +739,7 @@ static Scene *parse_source(const Registry *reg, const char *name, Source *src,
 }
 
 Scene *parse_file_chained(const Registry *reg, const char *path,
-                          DiagList *diags, const LoadChain *chain)
+                          DiagList *diags, const LoadChain *chain, int nesting)
 {
     char err[512];
     Source *src = source_open_file(path, err, sizeof err);
@@ -698,14 +747,14 @@ Scene *parse_file_chained(const Registry *reg, const char *path,
         diag_add(diags, DIAG_ERROR, path, 1, 1, "%s", err);
         return NULL;
     }
-    Scene *s = parse_source(reg, path, src, diags, chain);
+    Scene *s = parse_source(reg, path, src, diags, chain, nesting);
     source_close(src);
     return s;
 }
 
 Scene *vrml_parse_file(const Registry *reg, const char *path, DiagList *diags)
 {
-    return parse_file_chained(reg, path, diags, NULL);
+    return parse_file_chained(reg, path, diags, NULL, 0);
 }
 
 Scene *vrml_parse_memory(const Registry *reg, const char *name,
@@ -716,7 +765,7 @@ Scene *vrml_parse_memory(const Registry *reg, const char *name,
         diag_add(diags, DIAG_ERROR, name, 1, 1, "out of memory");
         return NULL;
     }
-    Scene *s = parse_source(reg, name, src, diags, NULL);
+    Scene *s = parse_source(reg, name, src, diags, NULL, 0);
     source_close(src);
     return s;
 }

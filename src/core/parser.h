@@ -7,8 +7,12 @@
 #include "diag.h"
 #include "scene.h"
 
-/* Bounds for bad input (each is an error with a diagnostic). */
-#define PARSE_MAX_NESTING 200        /* nodes, values and PROTOs inside each other */
+/* Bounds for bad input (each is an error with a diagnostic). The parser's
+ * recursion costs under 1 KB of C stack a nesting level and PROTO copying
+ * under 200 bytes a node level, so the deepest input these allow parses
+ * on a 512 KB stack (tests/test_small_stack.c). */
+#define PARSE_MAX_NESTING 200        /* nodes, values and PROTOs inside each other,
+                                        through every EXTERNPROTO file */
 #define PARSE_MAX_FILE_DEPTH 16      /* EXTERNPROTO files loading others */
 #define PARSE_MAX_INPUT (1LL << 31)  /* bytes of (decompressed) input */
 

@@ -50,9 +50,11 @@ bool parse_node_statement(Parser *P, const Token *t, Node **out);
 /* EXTERNPROTO: finds the PROTO its URLs name (4.9); warns when none. */
 bool externproto_resolve(Parser *P, ProtoDef *p, int line, int col);
 
-/* Parses a whole file as part of a load chain (EXTERNPROTO files). */
+/* Parses a whole file as part of a load chain (EXTERNPROTO files), its
+ * nodes nested `nesting` deep already: PARSE_MAX_NESTING bounds the
+ * nesting through every file of the chain, which share one C stack. */
 Scene *parse_file_chained(const Registry *reg, const char *path,
-                          DiagList *diags, const LoadChain *chain);
+                          DiagList *diags, const LoadChain *chain, int nesting);
 
 /* The describing name of a kind mask ("a children node", ...). */
 const char *node_kind_description(unsigned allowed);

@@ -2,6 +2,7 @@
 #include "proto.h"
 #include "alloc.h"
 
+#include <stdarg.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -78,10 +79,17 @@ static void map_free(CopyMap *m)
     free(m->values);
 }
 
-static bool fail(CopyCtx *c, const char *msg)
+/* The message is formatted here, not in the recursive frames that fail:
+ * their stack stays small (SCENE_MAX_COPY_DEPTH of them nest). */
+static bool fail(CopyCtx *c, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+static bool fail(CopyCtx *c, const char *fmt, ...)
 {
     const Node *at = c->site;
-    diag_add(c->diags, DIAG_ERROR, c->file, at ? at->line : 1, at ? at->col : 1, "%s", msg);
+    va_list ap;
+    va_start(ap, fmt);
+    diag_addv(c->diags, DIAG_ERROR, c->file, at ? at->line : 1, at ? at->col : 1, fmt, ap);
+    va_end(ap);
     return false;
 }
 
@@ -134,9 +142,7 @@ static Node *copy_node(CopyCtx *c, const Node *t)
     if (n)
         return n;
     if (c->scene->copy_depth >= SCENE_MAX_COPY_DEPTH) {
-        char msg[160];
-        snprintf(msg, sizeof msg, "PROTO expansion nests nodes more than %d deep", SCENE_MAX_COPY_DEPTH);
-        fail(c, msg);
+        fail(c, "PROTO expansion nests nodes more than %d deep", SCENE_MAX_COPY_DEPTH);
         return NULL;
     }
     c->scene->copy_depth++;
@@ -149,9 +155,7 @@ static Node *copy_node_inner(CopyCtx *c, const Node *t)
 {
     Node *n;
     if (++c->scene->expanded_nodes > SCENE_MAX_EXPANDED_NODES) {
-        char msg[160];
-        snprintf(msg, sizeof msg, "PROTO expansion makes more than %d nodes", SCENE_MAX_EXPANDED_NODES);
-        fail(c, msg);
+        fail(c, "PROTO expansion makes more than %d nodes", SCENE_MAX_EXPANDED_NODES);
         return NULL;
     }
     n = scene_new_node(c->scene, t->type);
@@ -202,12 +206,9 @@ static bool expand(Scene *s, Node *inst, int depth, DiagList *diags, const char 
     const ProtoDef *p = inst->type->proto;
     CopyCtx c = { .scene = s, .diags = diags, .file = file, .instance = inst,
                   .depth = depth, .site = inst, .owner = inst };
-    if (depth > SCENE_MAX_PROTO_DEPTH) {
-        char msg[200];
-        snprintf(msg, sizeof msg, "PROTO %s expands more than %d levels deep (does it instantiate itself?)",
-                 inst->type->name, SCENE_MAX_PROTO_DEPTH);
-        return fail(&c, msg);
-    }
+    if (depth > SCENE_MAX_PROTO_DEPTH)
+        return fail(&c, "PROTO %s expands more than %d levels deep (does it instantiate itself?)", inst->type->name,
+                    SCENE_MAX_PROTO_DEPTH);
     if (p->external) {
         c.impl_to_extern = p->impl_to_extern;
         p = p->impl;

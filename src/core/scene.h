@@ -87,7 +87,8 @@ typedef struct ProtoDef {
 #ifndef SCENE_MAX_EXPANDED_NODES           /* the fuzz build sets less */
 #define SCENE_MAX_EXPANDED_NODES 1000000  /* nodes made by expansion */
 #endif
-#define SCENE_MAX_COPY_DEPTH 2000         /* nodes within nodes while copying */
+#define SCENE_MAX_COPY_DEPTH 1000         /* nodes within nodes while copying
+                                             (each ~160 bytes of C stack) */
 
 typedef struct Scene {
     const Registry *registry;
