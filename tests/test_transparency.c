@@ -175,6 +175,41 @@ static void test_opaque_alphas(void **state)
     }
 }
 
+/* An opaque quad hides what is behind it in every pass: a transparent
+ * quad behind it is not seen, neither in a layer nor, with one layer and
+ * a transparent quad in front taking it, behind the last layer. The
+ * opaque quad is lit (its emissive colour): deferred lighting gives it a
+ * set of lights. */
+static void test_opaque_hides_what_is_behind(void **state)
+{
+    Gpu *g = *state;
+    static const char text[] =
+        HEAD "Shape { appearance Appearance { material Material { diffuseColor 0 0 0 emissiveColor 1 0 0 } }"
+        " geometry IndexedFaceSet { coord Coordinate { point [ -1 -1 0, 1 -1 0, 1 1 0, -1 1 0 ] }"
+        " coordIndex [ 0 1 2 3 ] } }\n"
+        "Transform { translation 0 0 -1 children Shape { " LOOK("0 0 1", "0.4")
+        " geometry IndexedFaceSet { coord Coordinate {"
+        " point [ -5 -2 0, 5 -2 0, 5 2 0, -5 2 0 ] } coordIndex [ 0 1 2 3 ] } } }\n"
+        "Transform { translation 0 0 1 children Shape { " LOOK("0 1 0", "0.4")
+        " geometry IndexedFaceSet { coord Coordinate {"
+        " point [ -5 -2 0, 5 -2 0, 5 2 0, -5 2 0 ] } coordIndex [ 0 1 2 3 ] } } }\n";
+    double centre[3] = { 255, 0, 0 }, side[3] = { 255, 255, 255 };
+    over(green, 0.6, centre);
+    over(blue, 0.6, side);
+    over(green, 0.6, side);
+    static const int bounds[] = { RENDER_PEEL_LAYERS, 1, 0 };
+    for (int k = 0; k < 3; k++) {
+        Parsed p;
+        const unsigned char *px = frame(g, &p, text, bounds[k]);
+        assert_true(off(px, W / 2, H / 2, centre) <= 1);
+        assert_true(off(px, W / 2 + W / 4, H / 2, side) <= 1);
+        parsed_free(&p);
+    }
+    if (g->lighting == RENDER_LIGHTING_DEFERRED)
+        assert_int_equal(renderer_stats(g->r).light_sets, 1);
+    renderer_set_peel_layers(g->r, RENDER_PEEL_LAYERS);
+}
+
 /* Transparent lines and points peel like surfaces: in front of a
  * transparent quad, in an order shape sorting gets right, the peeled frame
  * is the sorted one, and they show. */
@@ -220,6 +255,7 @@ int main(void)
         cmocka_unit_test(test_layers_behind_the_last),
         cmocka_unit_test(test_opaque_alphas),
         cmocka_unit_test(test_lines_and_points),
+        cmocka_unit_test(test_opaque_hides_what_is_behind),
     };
     return run_both_ways(tests);
 }

@@ -135,6 +135,19 @@ static bool running_at(const Node *n, const TimeSensorState *s, double now)
     return n->values[s->loop].u.b || now < start + cycle;
 }
 
+/* When an active sensor's run ends: the end of its cycle (loop FALSE) or
+ * its stopTime (when later than startTime), whichever is first. */
+static double end_time(const Node *n, const TimeSensorState *s)
+{
+    double start = fv(n, s->start_time), stop = fv(n, s->stop_time);
+    double end = INFINITY;
+    if (!n->values[s->loop].u.b)
+        end = s->cycle_start + fv(n, s->cycle_interval);
+    if (stop > start && stop < end)
+        end = stop;
+    return end;
+}
+
 static void ts_tick(World *w, Node *n, double now)
 {
     TimeSensorState *s = world_state(w, n);
@@ -176,12 +189,7 @@ static void ts_tick(World *w, Node *n, double now)
         emit_time(w, n, s->time, now);
         return;
     }
-    double stop = fv(n, s->stop_time);
-    double end = INFINITY;
-    if (!n->values[s->loop].u.b)
-        end = s->cycle_start + fv(n, s->cycle_interval);
-    if (stop > start && stop < end)
-        end = stop;
+    double end = end_time(n, s);
     if (now >= end) {
         finish(w, n, s, end);
         return;
@@ -201,6 +209,12 @@ static bool ts_event_in(World *w, Node *n, int field, const Value *v)
     if (!s)
         return false;
     double now = world_now(w);
+    if (s->active && field == s->start_time && now >= end_time(n, s)) {
+        /* its run ends at this timestamp, which it has not been evaluated
+         * at yet (it comes later in the file): it ends first, then takes
+         * the startTime as an inactive sensor, as in the other order */
+        finish(w, n, s, end_time(n, s));
+    }
     if (!s->active) {
         /* inactive: every exposedField takes its event; a startTime is
          * waited for, and one already reached after this tick evaluated

@@ -9,6 +9,7 @@ void peel_release(Peel *p)
 {
     GLuint fbos[5] = { p->layer_fbo[0], p->layer_fbo[1], p->accum_fbo, p->under_fbo, p->behind_fbo };
     glDeleteFramebuffers(5, fbos);
+    bool programs_failed = p->programs_failed;
     if (p->opaque_fbo)
         glDeleteFramebuffers(1, &p->opaque_fbo);
     GLuint textures[6] = { p->opaque, p->colour, p->z[0], p->z[1], p->accum, p->under };
@@ -23,6 +24,7 @@ void peel_release(Peel *p)
     memset(p, 0, sizeof *p);
     p->composite = composite;
     p->resolve = resolve;
+    p->programs_failed = programs_failed;
 }
 
 static GLuint texture(GLenum format, GLenum layout, GLenum type, int width, int height)
@@ -37,21 +39,18 @@ static GLuint texture(GLenum format, GLenum layout, GLenum type, int width, int 
     return t;
 }
 
-/* A framebuffer of colour textures c0 and c1 (0: none; c0rb: c0 is a
- * renderbuffer) and depth-stencil attachment: the texture dt or the
- * renderbuffer drb. */
-static GLuint framebuffer(GLuint c0, bool c0rb, GLuint c1, GLuint dt, GLuint drb, bool *ok)
+/* A framebuffer of colour textures c0 and c1 (0: none) and depth-stencil
+ * attachment: the texture dt or the renderbuffer drb. */
+static GLuint framebuffer(GLuint c0, GLuint c1, GLuint dt, GLuint drb, bool *ok)
 {
     GLuint fbo;
     glGenFramebuffers(1, &fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     GLenum buffers[2] = { GL_NONE, GL_NONE };
-    if (c0 && c0rb)
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, c0);
-    else if (c0)
+    if (c0) {
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, c0, 0);
-    if (c0)
         buffers[0] = GL_COLOR_ATTACHMENT0;
+    }
     if (c1) {
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, c1, 0);
         buffers[1] = GL_COLOR_ATTACHMENT1;
@@ -67,11 +66,11 @@ static GLuint framebuffer(GLuint c0, bool c0rb, GLuint c1, GLuint dt, GLuint drb
     return fbo;
 }
 
-bool peel_size(Peel *p, int width, int height, GLuint colour_rb)
+bool peel_size(Peel *p, int width, int height)
 {
-    if (p->layer_fbo[0] && p->width == width && p->height == height && p->colour_rb == colour_rb)
+    if (p->layer_fbo[0] && p->width == width && p->height == height)
         return true;
-    if (p->failed && p->width == width && p->height == height && p->colour_rb == colour_rb)
+    if (p->failed && p->width == width && p->height == height)
         return false;
     peel_release(p);
     p->width = width;
@@ -88,13 +87,12 @@ bool peel_size(Peel *p, int width, int height, GLuint colour_rb)
     bool ok = true;
     for (int k = 0; k < 2; k++) {
         p->z[k] = texture(GL_R32F, GL_RED, GL_FLOAT, width, height);
-        p->layer_fbo[k] = framebuffer(p->colour, false, p->z[k], 0, p->depth, &ok);
+        p->layer_fbo[k] = framebuffer(p->colour, p->z[k], 0, p->depth, &ok);
     }
-    p->opaque_fbo = framebuffer(0, false, 0, p->opaque, 0, &ok);
-    p->accum_fbo = framebuffer(p->accum, false, 0, 0, p->depth, &ok); /* its stencil */
-    p->under_fbo = framebuffer(p->under, false, 0, 0, 0, &ok);
-    p->colour_rb = colour_rb;
-    p->behind_fbo = framebuffer(colour_rb, true, 0, 0, p->depth, &ok);
+    p->opaque_fbo = framebuffer(0, 0, p->opaque, 0, &ok);
+    p->accum_fbo = framebuffer(p->accum, 0, 0, p->depth, &ok); /* its stencil */
+    p->under_fbo = framebuffer(p->under, 0, 0, 0, &ok);
+    p->behind_fbo = framebuffer(0, 0, 0, p->depth, &ok); /* its colour: peel_behind's */
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glGenQueries(1, &p->query);
     glGenVertexArrays(1, &p->vao);
@@ -103,7 +101,6 @@ bool peel_size(Peel *p, int width, int height, GLuint colour_rb)
         framebuffers_take_errors();
         p->width = width;
         p->height = height;
-        p->colour_rb = colour_rb;
         p->failed = true;
     }
     return ok;
@@ -215,9 +212,12 @@ void peel_layer_end(Peel *p, int k)
     glEnable(GL_DEPTH_TEST);
 }
 
-void peel_behind(Peel *p)
+void peel_behind(Peel *p, GLuint colour_rb)
 {
     glBindFramebuffer(GL_FRAMEBUFFER, p->behind_fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_rb);
+    static const GLenum colour[1] = { GL_COLOR_ATTACHMENT0 };
+    glDrawBuffers(1, colour);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_GREATER);
     glDepthMask(GL_FALSE);

@@ -25,8 +25,9 @@
  * layers; the fragments behind the last layer (depth test GREATER against
  * its depth, SHADER_PEEL discarding those behind the opaque surfaces) are
  * then blended over the opaque colour in shape order (farthest box centre
- * first), as without peeling. The frame is accum.rgb + accum.a * that
- * colour, rounded once.
+ * first), as without peeling, in its 8 bits. The frame is accum.rgb +
+ * accum.a * that colour: the layers are composited in float, rounded once
+ * into the frame.
  *
  * Fully transparent fragments (alpha 0) change nothing and are not given
  * a layer. Two transparent fragments at the same depth in one pixel are
@@ -50,17 +51,18 @@ typedef struct {
     GLuint layer_fbo[2];       /* colour, z[k % 2], depth */
     GLuint accum, accum_fbo;   /* RGBA32F: the layers so far */
     GLuint under, under_fbo;   /* RGBA8: a copy of the colour under the layers */
-    GLuint colour_rb, behind_fbo; /* the frame's colour with depth */
+    GLuint behind_fbo;         /* the frame's colour with depth */
     GLuint query;
     GLuint vao;                /* empty, for the full-screen passes */
     GLuint composite, resolve; /* programs, from the renderer */
+    bool programs_failed;      /* to link: not tried again */
     bool failed;               /* at this size: not tried again */
 } Peel;
 
-/* Makes the buffers width x height (keeping them when they are) for the
- * frame's colour renderbuffer colour_rb; false when GL cannot, with
- * nothing allocated and GL's error taken. */
-bool peel_size(Peel *p, int width, int height, GLuint colour_rb);
+/* Makes the buffers width x height (keeping them when they are); false
+ * when GL cannot, with nothing allocated and GL's error taken. Leaves
+ * framebuffer 0 bound. */
+bool peel_size(Peel *p, int width, int height);
 void peel_release(Peel *p); /* the buffers; the programs stay */
 
 /* Starts peeling over the opaque surfaces of colour_fbo: no layer yet;
@@ -76,9 +78,11 @@ void peel_layer_depth(Peel *p, int k);
 bool peel_layer_colour(Peel *p, int k);
 /* Composites layer k under the layers before it. */
 void peel_layer_end(Peel *p, int k);
-/* For what lies behind the last layer: binds the frame's colour with that
- * layer's depth, depth test GREATER without writes. */
-void peel_behind(Peel *p);
+/* For what lies behind the last layer: binds the frame's colour
+ * renderbuffer colour_rb (attached anew: the frame's buffers may have been
+ * made again since) with that layer's depth, depth test GREATER without
+ * writes. */
+void peel_behind(Peel *p, GLuint colour_rb);
 /* colour_fbo's colour becomes accum.rgb + accum.a * colour; leaves
  * colour_fbo bound, the peel units unbound, blending off, the depth test
  * on with writes. */

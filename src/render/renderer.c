@@ -1288,14 +1288,21 @@ static bool light_pass(Renderer *r, const Frame *f, const DrawItem *const *sets,
 
 /* The two full-screen programs of depth peeling, linked when first
  * needed. */
-static bool peel_programs(Renderer *r, char *err, size_t errn)
+static bool peel_programs(Renderer *r)
 {
     Peel *p = &r->peel;
-    if (!p->composite)
-        p->composite = link_program("", full_screen_vertex_shader, peel_composite_fragment_shader, false, err, errn);
-    if (p->composite && !p->resolve)
-        p->resolve = link_program("", full_screen_vertex_shader, peel_resolve_fragment_shader, false, err, errn);
-    return p->composite && p->resolve;
+    if (p->programs_failed)
+        return false; /* not tried every frame */
+    char err[512]; /* the frame goes on without peeling */
+    if (!p->composite && (p->composite = link_program("", full_screen_vertex_shader, peel_composite_fragment_shader,
+                                                      false, err, sizeof err)))
+        r->stats.programs_linked++;
+    if (p->composite && !p->resolve &&
+        (p->resolve = link_program("", full_screen_vertex_shader, peel_resolve_fragment_shader, false, err,
+                                   sizeof err)))
+        r->stats.programs_linked++;
+    p->programs_failed = !p->composite || !p->resolve;
+    return !p->programs_failed;
 }
 
 /* The transparent drawables, after the opaque ones: peeled (peel.h) in
@@ -1307,9 +1314,9 @@ static bool draw_transparent(Renderer *r, const Frame *f, const Draw *draws, con
                              size_t errn)
 {
     Peel *pl = &r->peel;
-    GLuint colour_fbo = r->framebuffers.colour_fbo;
-    bool peel = own && r->peel_layers > 0 && peel_programs(r, err, errn) &&
-                peel_size(pl, width, height, r->framebuffers.colour);
+    GLuint colour_fbo = own ? r->framebuffers.colour_fbo : 0;
+    bool peel = own && r->peel_layers > 0 && peel_programs(r) && peel_size(pl, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, colour_fbo); /* peel_size may have bound another */
     bool ok = true;
     int layer = 0;
     if (peel) {
@@ -1327,7 +1334,7 @@ static bool draw_transparent(Renderer *r, const Frame *f, const Draw *draws, con
         }
         r->stats.peel_layers = layer;
         if (layer == r->peel_layers)
-            peel_behind(pl);
+            peel_behind(pl, r->framebuffers.colour);
         else
             glBindFramebuffer(GL_FRAMEBUFFER, colour_fbo);
     }
