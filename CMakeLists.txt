@@ -51,7 +51,6 @@ add_library(vrml_events STATIC
 target_link_libraries(vrml_events PUBLIC vrml_core)
 
 add_library(vrml_nodes STATIC
-  src/nodes/behaviours.c
   src/nodes/bindables.c
   src/nodes/catalog.c
   src/nodes/geometry_events.c
@@ -64,6 +63,7 @@ add_library(vrml_nodes STATIC
   src/nodes/mesh_lines.c
   src/nodes/mesh_primitives.c
   src/nodes/mesh_weld.c
+  src/nodes/node_traits.c
   src/nodes/time_sensor.c
   src/nodes/triangulate.c)
 target_link_libraries(vrml_nodes PUBLIC vrml_events)

@@ -48,7 +48,7 @@ typedef struct {
 } cat_entry;
 
 #define NODE(n, k)                   { E_NODE, #n, NULL, NULL, NULL, (long)(k) },
-#define FIELD(acc, ty, nm, def, al)  { E_FIELD, #acc, #ty, #nm, def, (long)(al) },
+#define FIELD(nd, acc, ty, nm, def, al)  { E_FIELD, #acc, #ty, #nm, def, (long)(al) },
 #define END_NODE(n)                  { E_END, #n, NULL, NULL, NULL, 0 },
 static const cat_entry catalog[] = {
 #include "../src/nodes/catalog.def"

@@ -14,6 +14,7 @@
 #include "../core/parser.h"
 #include "../events/timeline.h"
 #include "../events/world.h"
+#include "../nodes/catalog.h"
 #include "../render/context.h"
 #include "../render/renderer.h"
 #include "../render/snapshot.h"
@@ -166,14 +167,14 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
         /* --viewpoint NAME: that Viewpoint gets set_bind TRUE as the world
          * starts, after the file's first one was bound (4.6.10) */
         Node *vp = world_find(w, viewpoint);
-        if (!vp || strcmp(vp->type->name, "Viewpoint") != 0) {
+        if (!vp || vp->type->standard != STANDARD_Viewpoint) {
             fprintf(stderr, "vrml snap: no Viewpoint named '%s'\n", viewpoint);
             goto cleanup;
         }
         Value on;
         value_init(&on, VT_SFBool);
         on.u.b = true;
-        world_send(w, vp, node_type_field(vp->type, "set_bind"), &on, -INFINITY);
+        world_send(w, vp, F_Viewpoint_set_bind, &on, -INFINITY);
     }
     if (snaps.nat == 0) {
         fprintf(stderr, "vrml snap: nothing to snap: give --at, --every with --until, or 'AT snap' lines\n");

@@ -189,3 +189,20 @@ unsigned node_kinds(const Node *n)
     const NodeType *t = node_effective_type(n);
     return t ? t->kinds : NK_ANY;
 }
+
+bool node_set_value(Node *n, int field, const Value *v)
+{
+    Value copy;
+    if (!value_copy(&copy, v))
+        return false;
+    node_take_value(n, field, &copy);
+    return true;
+}
+
+void node_take_value(Node *n, int field, Value *v)
+{
+    value_free(&n->values[field]);
+    n->values[field] = *v;
+    value_init(v, v->type);
+    n->changes++;
+}

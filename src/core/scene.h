@@ -117,6 +117,14 @@ bool scene_adopt_external(Scene *s, Scene *ext);
 bool statements_append(StatementList *l, StatementKind kind, void *item);
 void statements_free(StatementList *l);
 
+/* The one way a field's value changes after parsing (events, behaviours):
+ * the node takes a copy of v (or, for node_take_value, v itself, which is
+ * left empty) in place of its old value, and its change count goes up so
+ * that what is built from it (meshes, textures) is made again. False when
+ * out of memory, the old value kept. */
+bool node_set_value(Node *n, int field, const Value *v);
+void node_take_value(Node *n, int field, Value *v);
+
 /* The node's own non-PROTO type: for a PROTO instance, the type of its
  * first body node, followed through nested instances (4.8.2). NULL for an
  * instance of an EXTERNPROTO without a body. */

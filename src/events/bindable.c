@@ -11,31 +11,15 @@
 
 BindKind bind_kind_of(const Node *n)
 {
-    static const char *const names[BIND_KINDS] = { "Background", "Fog", "NavigationInfo", "Viewpoint" };
-    for (int k = 0; k < BIND_KINDS; k++)
-        if (strcmp(n->type->name, names[k]) == 0)
-            return (BindKind)k;
-    return BIND_KINDS;
+    const NodeBehaviour *b = n->type->behaviour;
+    return b && b->bind_stack ? (BindKind)(b->bind_stack - 1) : BIND_KINDS;
 }
 
 static void send_bound(World *w, Node *n, bool bound)
 {
-    Value v;
-    value_init(&v, VT_SFBool);
-    v.u.b = bound;
-    int k = node_type_field(n->type, "isBound");
-    if (k >= 0) {
-        n->values[k] = v;
-        world_emit(w, n, k, &v);
-    }
-    int bt = node_type_field(n->type, "bindTime"); /* Viewpoint only */
-    if (bt >= 0) {
-        Value t;
-        value_init(&t, VT_SFTime);
-        t.u.t = world_now(w);
-        n->values[bt] = t;
-        world_emit(w, n, bt, &t);
-    }
+    const NodeBehaviour *b = n->type->behaviour;
+    if (b->bound)
+        b->bound(w, n, bound);
 }
 
 static int stack_index(const BindStack *s, const Node *n)

@@ -92,12 +92,8 @@ void world_emit(World *w, Node *n, int field, const Value *v)
     for (uint32_t k = 0; k < f->nup; k++) {
         Node *inst = f->up[k].node;
         int iface = f->up[k].field;
-        Value copy;
-        if (inst->type->fields[iface].access == ACC_EXPOSED && value_copy(&copy, v)) {
-            value_free(&inst->values[iface]);
-            inst->values[iface] = copy;
-            inst->changes++;
-        }
+        if (inst->type->fields[iface].access == ACC_EXPOSED)
+            node_set_value(inst, iface, v);
         world_emit(w, inst, iface, v);
     }
     if (!w->in_cascade)
@@ -106,13 +102,14 @@ void world_emit(World *w, Node *n, int field, const Value *v)
 
 void world_set_field(World *w, Node *n, int field, const Value *v)
 {
-    Value copy;
-    if (!value_copy(&copy, v))
-        return;
-    value_free(&n->values[field]);
-    n->values[field] = copy;
-    n->changes++;
-    world_emit(w, n, field, &n->values[field]);
+    if (node_set_value(n, field, v))
+        world_emit(w, n, field, &n->values[field]);
+}
+
+void world_send_out(World *w, Node *n, int field, const Value *v)
+{
+    node_set_value(n, field, v); /* its last value, for the state log */
+    world_emit(w, n, field, v);
 }
 
 /* Breadth-first: deliveries in the order they were queued. */

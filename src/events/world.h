@@ -39,6 +39,11 @@ typedef struct NodeBehaviour {
     bool (*event_in)(World *w, Node *n, int field, const Value *v);
     /* Time-dependent nodes: generate this frame's events. */
     void (*tick)(World *w, Node *n, double now);
+    /* Bindable nodes (4.6.10): 1 + their BindKind (bindable.h), 0 for
+     * others; bound() sends isBound (and whatever goes with it) when the
+     * node becomes or stops being the bound one. */
+    int bind_stack;
+    void (*bound)(World *w, Node *n, bool bound);
 } NodeBehaviour;
 
 /* Takes the scene and clock (not owned; both outlive the world). */
@@ -64,6 +69,8 @@ double world_now(const World *w);
 void world_emit(World *w, Node *n, int field, const Value *v);
 /* For behaviours: set an exposedField's value and emit field_changed. */
 void world_set_field(World *w, Node *n, int field, const Value *v);
+/* For behaviours: an eventOut keeps v as its last value and emits it. */
+void world_send_out(World *w, Node *n, int field, const Value *v);
 /* For behaviours: evaluate time-dependent node n (its tick hook) once
  * more at the end of this frame, with this frame's time: it was started
  * by a cascade after its own evaluation (4.6.9). Nodes asked for run in

@@ -1,5 +1,6 @@
 /* Behaviour of the standard node types (the NodeBehaviour vtables of
- * src/events/world.h), by family. */
+ * src/events/world.h), by family; node_traits.c says which type has
+ * which. */
 #ifndef VRML_BEHAVIOURS_H
 #define VRML_BEHAVIOURS_H
 
@@ -13,11 +14,10 @@ extern const NodeBehaviour orientation_interpolator_behaviour;
 extern const NodeBehaviour coordinate_interpolator_behaviour;
 extern const NodeBehaviour normal_interpolator_behaviour;
 extern const NodeBehaviour grouping_behaviour;         /* grouping.c */
-extern const NodeBehaviour bindable_behaviour;         /* bindables.c */
+extern const NodeBehaviour background_behaviour;       /* bindables.c */
+extern const NodeBehaviour fog_behaviour;
+extern const NodeBehaviour navigation_info_behaviour;
+extern const NodeBehaviour viewpoint_behaviour;
 extern const NodeBehaviour geometry_events_behaviour;  /* geometry_events.c */
-
-/* The behaviour of a standard type by its name, or NULL (most nodes need
- * none: exposedFields behave generically). */
-const NodeBehaviour *node_behaviour(const char *type_name);
 
 #endif

@@ -2,7 +2,7 @@
 #include "catalog.h"
 
 #include "../core/parser.h"
-#include "behaviours.h"
+#include "node_traits.h"
 
 #include <stddef.h>
 
@@ -27,7 +27,7 @@ typedef struct {
 
 static const CatalogField catalog_fields[] = {
 #define NODE(name, kinds)
-#define FIELD(access, type, name, def, allowed) { ACC_##access, VT_##type, #name, def, allowed },
+#define FIELD(node, access, type, name, def, allowed) { ACC_##access, VT_##type, #name, def, allowed },
 #define END_NODE(name)
 #include "catalog.def"
 #undef NODE
@@ -38,7 +38,7 @@ static const CatalogField catalog_fields[] = {
 /* Field counts per node, by expanding the table a second time. */
 enum {
 #define NODE(name, kinds) COUNT_##name = 0
-#define FIELD(access, type, name, def, allowed) + 1
+#define FIELD(node, access, type, name, def, allowed) + 1
 #define END_NODE(name) ,
 #include "catalog.def"
 #undef NODE
@@ -48,7 +48,7 @@ enum {
 
 static const struct { const char *name; unsigned kinds; size_t count; } catalog_nodes[] = {
 #define NODE(name, kinds) { #name, kinds, COUNT_##name },
-#define FIELD(access, type, name, def, allowed)
+#define FIELD(node, access, type, name, def, allowed)
 #define END_NODE(name)
 #include "catalog.def"
 #undef NODE
@@ -63,8 +63,8 @@ bool catalog_register(Registry *r, DiagList *diags)
         NodeType *t = node_type_new(catalog_nodes[k].name, catalog_nodes[k].kinds);
         if (!t)
             return false;
-        t->behaviour = node_behaviour(t->name);
         t->standard = (int)k;
+        t->behaviour = node_traits(t->standard)->behaviour;
         for (size_t j = 0; j < catalog_nodes[k].count; j++) {
             const CatalogField *f = &catalog_fields[next++];
             Value v;

@@ -3,6 +3,8 @@
  * are not removed; children_changed follows either. */
 #include "behaviours.h"
 
+#include "catalog.h"
+
 #include <stdlib.h>
 #include <string.h>
 
@@ -15,13 +17,22 @@ static bool contains(const Value *list, const Node *n)
     return false;
 }
 
+/* addChildren and removeChildren come first in every grouping node */
+#define GROUPING(node)                                                                                   \
+    _Static_assert((int)F_##node##_addChildren == (int)F_Group_addChildren &&                                    \
+                       (int)F_##node##_removeChildren == (int)F_Group_removeChildren,                             \
+                   #node ": addChildren, removeChildren first");
+GROUPING(Anchor)
+GROUPING(Billboard)
+GROUPING(Collision)
+GROUPING(Transform)
+
 static bool grouping_event_in(World *w, Node *n, int field, const Value *v)
 {
-    const NodeType *t = n->type;
-    int add = node_type_field(t, "addChildren"), remove = node_type_field(t, "removeChildren");
+    int add = F_Group_addChildren, remove = F_Group_removeChildren;
     if (field != add && field != remove)
         return false;
-    int children = node_type_field(t, "children");
+    int children = n->type->well_known[WF_children];
     const Value *old = &n->values[children];
     Value next;
     value_init(&next, VT_MFNode);

@@ -10,6 +10,8 @@
  * that have values count (the spec leaves this undefined). */
 #include "behaviours.h"
 
+#include "catalog.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -188,14 +190,27 @@ typedef struct {
     bool multiple;      /* Coordinate/Normal: keyValue holds n*m values */
 } InterpolatorKind;
 
+/* The six share their interface's order (the spec boxes): one set of
+ * indices serves them all. */
+#define SAME_LAYOUT(node)                                                                               \
+    _Static_assert((int)F_##node##_set_fraction == (int)F_ScalarInterpolator_set_fraction &&                    \
+                       (int)F_##node##_key == (int)F_ScalarInterpolator_key &&                                    \
+                       (int)F_##node##_keyValue == (int)F_ScalarInterpolator_keyValue &&                          \
+                       (int)F_##node##_value_changed == (int)F_ScalarInterpolator_value_changed,                  \
+                   #node " fields in the interpolators' order");
+SAME_LAYOUT(ColorInterpolator)
+SAME_LAYOUT(CoordinateInterpolator)
+SAME_LAYOUT(NormalInterpolator)
+SAME_LAYOUT(OrientationInterpolator)
+SAME_LAYOUT(PositionInterpolator)
+
 static bool interp_event_in(World *w, Node *n, int field, const Value *v, const InterpolatorKind *kind)
 {
-    const NodeType *t = n->type;
-    if (field != node_type_field(t, "set_fraction"))
+    if (field != F_ScalarInterpolator_set_fraction)
         return false;
-    const Value *keys = &n->values[node_type_field(t, "key")];
-    const Value *vals = &n->values[node_type_field(t, "keyValue")];
-    int out_field = node_type_field(t, "value_changed");
+    const Value *keys = &n->values[F_ScalarInterpolator_key];
+    const Value *vals = &n->values[F_ScalarInterpolator_keyValue];
+    int out_field = F_ScalarInterpolator_value_changed;
     size_t nk = keys->u.mf.count, nv = vals->u.mf.count;
     int fw = value_type_float_count(vals->type);
     size_t per_key = kind->multiple ? (nk ? nv / nk : 0) : 1;
@@ -222,8 +237,7 @@ static bool interp_event_in(World *w, Node *n, int field, const Value *v, const 
         kind->blend(a, a + width, s, dst, width);
     else
         memcpy(dst, a, (size_t)width * sizeof(float));
-    value_free(&n->values[out_field]);
-    n->values[out_field] = out; /* an eventOut's last value, owned here */
+    node_take_value(n, out_field, &out); /* an eventOut's last value */
     world_emit(w, n, out_field, &n->values[out_field]);
     return true;
 }

@@ -4,6 +4,7 @@
  * triangles with crease-angle normals (4.6.3.4, 4.6.3.5). */
 #include "mesh.h"
 
+#include "node_traits.h"
 #include "triangulate.h"
 
 #include <math.h>
@@ -12,38 +13,18 @@
 
 /* ---- Dispatch ---- */
 
-typedef bool (*MeshBuildFn)(const Node *n, Mesh *out);
-
-static const struct {
-    const char *type;
-    MeshBuildFn build;
-} mesh_builders[] = {
-    { "Box", mesh_build_box },
-    { "Cone", mesh_build_cone },
-    { "Cylinder", mesh_build_cylinder },
-    { "ElevationGrid", mesh_build_elevation_grid },
-    { "Extrusion", mesh_build_extrusion },
-    { "IndexedFaceSet", mesh_build_indexed_face_set },
-    { "IndexedLineSet", mesh_build_indexed_line_set },
-    { "PointSet", mesh_build_point_set },
-    { "Sphere", mesh_build_sphere },
-};
-
 bool mesh_build(const Node *geometry, Mesh *out)
 {
     memset(out, 0, sizeof *out);
     const Node *n = mesh_resolve(geometry);
-    if (!n)
+    MeshBuildFn build = n ? node_traits(n->type->standard)->mesh : NULL;
+    if (!build)
         return false;
-    for (size_t k = 0; k < sizeof mesh_builders / sizeof mesh_builders[0]; k++)
-        if (strcmp(n->type->name, mesh_builders[k].type) == 0) {
-            if (mesh_builders[k].build(n, out)) {
-                mesh_weld(out);
-                return true;
-            }
-            mesh_free(out);
-            return false;
-        }
+    if (build(n, out)) {
+        mesh_weld(out);
+        return true;
+    }
+    mesh_free(out);
     return false;
 }
 
@@ -73,61 +54,28 @@ const Node *mesh_resolve(const Node *n)
     return NULL;
 }
 
-static const Value *field_value(const Node *n, const char *field, ValueType type)
+const float *mesh_floats(const Node *n, int field, size_t *count)
 {
-    int k = node_type_field(n->type, field);
-    if (k < 0 || n->values[k].type != type)
-        return NULL;
-    return &n->values[k];
-}
-
-bool mesh_bool(const Node *n, const char *field, bool fallback)
-{
-    const Value *v = field_value(n, field, VT_SFBool);
-    return v ? v->u.b : fallback;
-}
-
-float mesh_float(const Node *n, const char *field, float fallback)
-{
-    const Value *v = field_value(n, field, VT_SFFloat);
-    return v ? v->u.f : fallback;
-}
-
-int32_t mesh_int(const Node *n, const char *field, int32_t fallback)
-{
-    const Value *v = field_value(n, field, VT_SFInt32);
-    return v ? v->u.i : fallback;
-}
-
-const float *mesh_vector(const Node *n, const char *field, ValueType type)
-{
-    const Value *v = field_value(n, field, type);
-    return v ? v->u.v : NULL;
-}
-
-const float *mesh_floats(const Node *n, const char *field, ValueType type, size_t *count)
-{
-    const Value *v = field_value(n, field, type);
-    *count = v ? v->u.mf.count : 0;
+    const Value *v = &n->values[field];
+    *count = v->u.mf.count;
     return *count ? v->u.mf.data : NULL;
 }
 
-const int32_t *mesh_ints(const Node *n, const char *field, size_t *count)
+const int32_t *mesh_ints(const Node *n, int field, size_t *count)
 {
-    const Value *v = field_value(n, field, VT_MFInt32);
-    *count = v ? v->u.mf.count : 0;
+    const Value *v = &n->values[field];
+    *count = v->u.mf.count;
     return *count ? v->u.mf.data : NULL;
 }
 
-const float *mesh_property(const Node *n, const char *field, const char *node_type,
-                           const char *values, ValueType type, size_t *count)
+const float *mesh_property(const Node *n, int field, int type, int values, size_t *count)
 {
     *count = 0;
-    const Value *v = field_value(n, field, VT_SFNode);
-    const Node *p = v ? mesh_resolve(v->u.node) : NULL;
-    if (!p || strcmp(p->type->name, node_type) != 0)
+    const Node *p = mesh_resolve(n->values[field].u.node);
+    /* a node of another kind there is a warning when read: as if NULL */
+    if (!p || p->type->standard != type)
         return NULL;
-    return mesh_floats(p, values, type, count);
+    return mesh_floats(p, values, count);
 }
 
 /* ---- Index runs and indexed attributes ---- */
@@ -168,15 +116,13 @@ long indexed_attribute_at(const IndexedAttribute *a, size_t k, size_t f)
     return i >= 0 && (size_t)i < a->value_count ? i : -1;
 }
 
-IndexedAttribute indexed_attribute(const Node *n, const IndexRuns *runs, size_t min_corners,
-                                   const char *node_field, const char *node_type,
-                                   const char *values, ValueType type, const char *index_field,
-                                   const char *per_vertex_field)
+IndexedAttribute indexed_attribute(const Node *n, const IndexRuns *runs, size_t min_corners, int node_field,
+                                   int node_type, int values, int index_field, int per_vertex_field)
 {
     IndexedAttribute a = { .runs = runs };
-    a.values = mesh_property(n, node_field, node_type, values, type, &a.value_count);
-    a.index = index_field ? mesh_ints(n, index_field, &a.index_count) : NULL;
-    a.per_vertex = per_vertex_field ? mesh_bool(n, per_vertex_field, true) : true;
+    a.values = mesh_property(n, node_field, node_type, values, &a.value_count);
+    a.index = index_field >= 0 ? mesh_ints(n, index_field, &a.index_count) : NULL;
+    a.per_vertex = per_vertex_field >= 0 ? n->values[per_vertex_field].u.b : true;
     /* an attribute some drawn corner cannot find a value for is left out
      * as a whole: its results are undefined (6.23, 6.24) */
     a.usable = a.values != NULL;

@@ -84,21 +84,15 @@ void mesh_weld(Mesh *m);
  * (an EXTERNPROTO without a body). */
 const Node *mesh_resolve(const Node *n);
 
-/* Field values by name, with the type the catalogue gives them; the
- * fallback when the field is absent or of another type. */
-bool mesh_bool(const Node *n, const char *field, bool fallback);
-float mesh_float(const Node *n, const char *field, float fallback);
-int32_t mesh_int(const Node *n, const char *field, int32_t fallback);
-/* The floats of an SF vector field (SFVec3f, SFVec2f, SFColor,
- * SFRotation), NULL when absent. */
-const float *mesh_vector(const Node *n, const char *field, ValueType type);
-const float *mesh_floats(const Node *n, const char *field, ValueType type, size_t *count);
-const int32_t *mesh_ints(const Node *n, const char *field, size_t *count);
-/* The MF values of the property node in n's SFNode field (coord ->
- * Coordinate.point and so on): node_type must be the resolved node's type
- * name, values its MF field. count 0 and NULL when absent. */
-const float *mesh_property(const Node *n, const char *field, const char *node_type,
-                           const char *values, ValueType type, size_t *count);
+/* Field values by index (F_*, catalog.h) in n, which is of the standard
+ * type the index is of: the floats of an MF float field, the ints of an
+ * MFInt32 one (NULL when empty). */
+const float *mesh_floats(const Node *n, int field, size_t *count);
+const int32_t *mesh_ints(const Node *n, int field, size_t *count);
+/* The MF values (field `values`) of the node in n's SFNode field `field`
+ * (Coordinate.point, Color.color...) when it is of standard type `type`;
+ * count 0 and NULL otherwise. */
+const float *mesh_property(const Node *n, int field, int type, int values, size_t *count);
 
 /* coordIndex-style lists (6.23, 6.24): runs of indices ended by -1 (the
  * last run need not be). A run is a face or polyline; runs are numbered
@@ -128,13 +122,12 @@ typedef struct {
     bool usable;             /* every corner to be drawn finds a value */
 } IndexedAttribute;
 
-/* Reads the attribute from n's fields (per_vertex_field NULL: always per
- * vertex; index_field NULL: none). Corners count as drawn in runs with
- * at least min_corners good corners. */
-IndexedAttribute indexed_attribute(const Node *n, const IndexRuns *runs, size_t min_corners,
-                                   const char *node_field, const char *node_type,
-                                   const char *values, ValueType type, const char *index_field,
-                                   const char *per_vertex_field);
+/* Reads the attribute from n's fields: the values of the node of type
+ * node_type in node_field (per_vertex_field -1: always per vertex;
+ * index_field -1: none). Corners count as drawn in runs with at least
+ * min_corners good corners. */
+IndexedAttribute indexed_attribute(const Node *n, const IndexRuns *runs, size_t min_corners, int node_field,
+                                   int node_type, int values, int index_field, int per_vertex_field);
 /* The value number for the corner at runs position k in run f; -1 when
  * missing or out of range. */
 long indexed_attribute_at(const IndexedAttribute *a, size_t k, size_t f);

@@ -22,6 +22,8 @@
  *   two rings coincide. */
 #include "mesh.h"
 
+#include "catalog.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -303,15 +305,15 @@ static void add_cap(FaceList *fl, const ExtrusionFields *e, size_t first_point, 
 bool mesh_build_extrusion(const Node *n, Mesh *out)
 {
     ExtrusionFields e;
-    e.cs = mesh_floats(n, "crossSection", VT_MFVec2f, &e.cs_count);
-    e.spine = mesh_floats(n, "spine", VT_MFVec3f, &e.spine_count);
-    e.scale = mesh_floats(n, "scale", VT_MFVec2f, &e.scale_count);
-    e.orientation = mesh_floats(n, "orientation", VT_MFRotation, &e.orientation_count);
+    e.cs = mesh_floats(n, F_Extrusion_crossSection, &e.cs_count);
+    e.spine = mesh_floats(n, F_Extrusion_spine, &e.spine_count);
+    e.scale = mesh_floats(n, F_Extrusion_scale, &e.scale_count);
+    e.orientation = mesh_floats(n, F_Extrusion_orientation, &e.orientation_count);
     FaceOptions opt = {
-        .ccw = mesh_bool(n, "ccw", true),
-        .solid = mesh_bool(n, "solid", true),
-        .convex = mesh_bool(n, "convex", true),
-        .crease_angle = mesh_float(n, "creaseAngle", 0.0f),
+        .ccw = n->values[F_Extrusion_ccw].u.b,
+        .solid = n->values[F_Extrusion_solid].u.b,
+        .convex = n->values[F_Extrusion_convex].u.b,
+        .crease_angle = n->values[F_Extrusion_creaseAngle].u.f,
         .lit_allowed = true,
     };
     if (e.cs_count < 2 || e.spine_count < 2) {
@@ -353,9 +355,9 @@ bool mesh_build_extrusion(const Node *n, Mesh *out)
         size_t cap_corners = cs_closed ? ncs - 1 : ncs;
         /* cross-section counter-clockwise seen from +Y of the SCP: the end
          * cap faces +Y as listed, the begin cap -Y reversed (6.18.5) */
-        if (cap_corners >= 3 && mesh_bool(n, "beginCap", true))
+        if (cap_corners >= 3 && n->values[F_Extrusion_beginCap].u.b)
             add_cap(&fl, &e, nsp * ncs, cap_corners, true);
-        if (cap_corners >= 3 && mesh_bool(n, "endCap", true))
+        if (cap_corners >= 3 && n->values[F_Extrusion_endCap].u.b)
             add_cap(&fl, &e, (nsp + 1) * ncs, cap_corners, false);
     }
     ok = ok && face_list_to_mesh(&fl, &opt, out);

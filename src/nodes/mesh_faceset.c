@@ -9,6 +9,8 @@
  * per-face colours and normals keep the numbering the author wrote. */
 #include "mesh.h"
 
+#include "catalog.h"
+
 /* 6.23: S along the bounding box's longest side, T along the next
  * (ties: X, then Y, then Z), both scaled by the longest so that S runs
  * 0..1 and T 0..ratio. */
@@ -56,17 +58,18 @@ static DefaultTexture default_texture(const IndexRuns *r, const float *points)
 bool mesh_build_indexed_face_set(const Node *n, Mesh *out)
 {
     size_t point_count;
-    const float *points = mesh_property(n, "coord", "Coordinate", "point", VT_MFVec3f, &point_count);
+    const float *points = mesh_property(n, F_IndexedFaceSet_coord, STANDARD_Coordinate, F_Coordinate_point,
+                                        &point_count);
     if (point_count > UINT32_MAX)
         return false;
     IndexRuns runs = { .point_count = point_count };
-    runs.index = mesh_ints(n, "coordIndex", &runs.count);
-    IndexedAttribute color = indexed_attribute(n, &runs, 3, "color", "Color", "color", VT_MFColor,
-                                               "colorIndex", "colorPerVertex");
-    IndexedAttribute normal = indexed_attribute(n, &runs, 3, "normal", "Normal", "vector", VT_MFVec3f,
-                                                "normalIndex", "normalPerVertex");
-    IndexedAttribute texcoord = indexed_attribute(n, &runs, 3, "texCoord", "TextureCoordinate", "point",
-                                                  VT_MFVec2f, "texCoordIndex", NULL);
+    runs.index = mesh_ints(n, F_IndexedFaceSet_coordIndex, &runs.count);
+    IndexedAttribute color = indexed_attribute(n, &runs, 3, F_IndexedFaceSet_color, STANDARD_Color, F_Color_color,
+                                               F_IndexedFaceSet_colorIndex, F_IndexedFaceSet_colorPerVertex);
+    IndexedAttribute normal = indexed_attribute(n, &runs, 3, F_IndexedFaceSet_normal, STANDARD_Normal, F_Normal_vector,
+                                                F_IndexedFaceSet_normalIndex, F_IndexedFaceSet_normalPerVertex);
+    IndexedAttribute texcoord = indexed_attribute(n, &runs, 3, F_IndexedFaceSet_texCoord, STANDARD_TextureCoordinate,
+                                                  F_TextureCoordinate_point, F_IndexedFaceSet_texCoordIndex, -1);
     DefaultTexture mapping = default_texture(&runs, points);
 
     FaceList fl;
@@ -96,10 +99,10 @@ bool mesh_build_indexed_face_set(const Node *n, Mesh *out)
         }
     }
     FaceOptions opt = {
-        .ccw = mesh_bool(n, "ccw", true),
-        .solid = mesh_bool(n, "solid", true),
-        .convex = mesh_bool(n, "convex", true),
-        .crease_angle = mesh_float(n, "creaseAngle", 0.0f),
+        .ccw = n->values[F_IndexedFaceSet_ccw].u.b,
+        .solid = n->values[F_IndexedFaceSet_solid].u.b,
+        .convex = n->values[F_IndexedFaceSet_convex].u.b,
+        .crease_angle = n->values[F_IndexedFaceSet_creaseAngle].u.f,
         .lit_allowed = true,
     };
     bool ok = face_list_to_mesh(&fl, &opt, out);

@@ -11,19 +11,21 @@
  * than the grid needs is ignored, as if NULL. */
 #include "mesh.h"
 
+#include "catalog.h"
+
 #include <stdlib.h>
 
 bool mesh_build_elevation_grid(const Node *n, Mesh *out)
 {
-    int32_t xdim = mesh_int(n, "xDimension", 0), zdim = mesh_int(n, "zDimension", 0);
-    float xspacing = mesh_float(n, "xSpacing", 1.0f), zspacing = mesh_float(n, "zSpacing", 1.0f);
+    int32_t xdim = n->values[F_ElevationGrid_xDimension].u.i, zdim = n->values[F_ElevationGrid_zDimension].u.i;
+    float xspacing = n->values[F_ElevationGrid_xSpacing].u.f, zspacing = n->values[F_ElevationGrid_zSpacing].u.f;
     size_t height_count;
-    const float *height = mesh_floats(n, "height", VT_MFFloat, &height_count);
+    const float *height = mesh_floats(n, F_ElevationGrid_height, &height_count);
     FaceOptions opt = {
-        .ccw = mesh_bool(n, "ccw", true),
-        .solid = mesh_bool(n, "solid", true),
+        .ccw = n->values[F_ElevationGrid_ccw].u.b,
+        .solid = n->values[F_ElevationGrid_solid].u.b,
         .convex = true,
-        .crease_angle = mesh_float(n, "creaseAngle", 0.0f),
+        .crease_angle = n->values[F_ElevationGrid_creaseAngle].u.f,
         .lit_allowed = true,
     };
     bool grid = xdim >= 2 && zdim >= 2 && (uint64_t)xdim * (uint64_t)zdim <= height_count;
@@ -33,12 +35,13 @@ bool mesh_build_elevation_grid(const Node *n, Mesh *out)
         return false;
 
     size_t color_count, normal_count, texcoord_count;
-    const float *colors = mesh_property(n, "color", "Color", "color", VT_MFColor, &color_count);
-    const float *normals = mesh_property(n, "normal", "Normal", "vector", VT_MFVec3f, &normal_count);
+    const float *colors = mesh_property(n, F_ElevationGrid_color, STANDARD_Color, F_Color_color, &color_count);
+    const float *normals = mesh_property(n, F_ElevationGrid_normal, STANDARD_Normal, F_Normal_vector, &normal_count);
     const float *texcoords =
-        mesh_property(n, "texCoord", "TextureCoordinate", "point", VT_MFVec2f, &texcoord_count);
-    bool color_per_vertex = mesh_bool(n, "colorPerVertex", true);
-    bool normal_per_vertex = mesh_bool(n, "normalPerVertex", true);
+        mesh_property(n, F_ElevationGrid_texCoord, STANDARD_TextureCoordinate, F_TextureCoordinate_point,
+                      &texcoord_count);
+    bool color_per_vertex = n->values[F_ElevationGrid_colorPerVertex].u.b;
+    bool normal_per_vertex = n->values[F_ElevationGrid_normalPerVertex].u.b;
     bool with_colors = grid && color_count >= (color_per_vertex ? vertices : quads);
     bool with_normals = grid && normal_count >= (normal_per_vertex ? vertices : quads);
     bool with_texcoords = grid && texcoord_count >= vertices;

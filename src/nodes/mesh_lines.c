@@ -9,14 +9,17 @@
  * ignored as a whole (undefined in 6.24, 6.36). */
 #include "mesh.h"
 
+#include "catalog.h"
+
 bool mesh_build_indexed_line_set(const Node *n, Mesh *out)
 {
     size_t point_count;
-    const float *points = mesh_property(n, "coord", "Coordinate", "point", VT_MFVec3f, &point_count);
+    const float *points = mesh_property(n, F_IndexedLineSet_coord, STANDARD_Coordinate, F_Coordinate_point,
+                                        &point_count);
     IndexRuns runs = { .point_count = point_count };
-    runs.index = mesh_ints(n, "coordIndex", &runs.count);
-    IndexedAttribute color = indexed_attribute(n, &runs, 2, "color", "Color", "color", VT_MFColor,
-                                               "colorIndex", "colorPerVertex");
+    runs.index = mesh_ints(n, F_IndexedLineSet_coordIndex, &runs.count);
+    IndexedAttribute color = indexed_attribute(n, &runs, 2, F_IndexedLineSet_color, STANDARD_Color, F_Color_color,
+                                               F_IndexedLineSet_colorIndex, F_IndexedLineSet_colorPerVertex);
     MeshBuilder b;
     mesh_builder_init(&b, false, color.usable, false);
     size_t pos = 0, begin, end;
@@ -42,8 +45,8 @@ bool mesh_build_indexed_line_set(const Node *n, Mesh *out)
 bool mesh_build_point_set(const Node *n, Mesh *out)
 {
     size_t point_count, color_count;
-    const float *points = mesh_property(n, "coord", "Coordinate", "point", VT_MFVec3f, &point_count);
-    const float *colors = mesh_property(n, "color", "Color", "color", VT_MFColor, &color_count);
+    const float *points = mesh_property(n, F_PointSet_coord, STANDARD_Coordinate, F_Coordinate_point, &point_count);
+    const float *colors = mesh_property(n, F_PointSet_color, STANDARD_Color, F_Color_color, &color_count);
     bool with_colors = colors && color_count >= point_count;
     MeshBuilder b;
     mesh_builder_init(&b, false, with_colors, false);

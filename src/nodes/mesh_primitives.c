@@ -10,6 +10,8 @@
  * upwards, so quads (s0,t0) (s1,t0) (s1,t1) (s0,t1) are counter-clockwise. */
 #include "mesh.h"
 
+#include "catalog.h"
+
 #include <math.h>
 
 /* The horizontal unit direction at texture coordinate s. */
@@ -44,7 +46,7 @@ static const struct {
 
 bool mesh_build_box(const Node *n, Mesh *out)
 {
-    const float *size = mesh_vector(n, "size", VT_SFVec3f);
+    const float *size = n->values[F_Box_size].u.v;
     float half[3];
     for (int d = 0; d < 3; d++)
         half[d] = size ? fabsf(size[d]) / 2.0f : 1.0f;
@@ -99,11 +101,11 @@ static const float PLUS_X[3] = { 1, 0, 0 }, PLUS_Z[3] = { 0, 0, 1 }, MINUS_Z[3] 
 
 bool mesh_build_cylinder(const Node *n, Mesh *out)
 {
-    float radius = fabsf(mesh_float(n, "radius", 1.0f));
-    float half = fabsf(mesh_float(n, "height", 2.0f)) / 2.0f;
+    float radius = fabsf(n->values[F_Cylinder_radius].u.f);
+    float half = fabsf(n->values[F_Cylinder_height].u.f) / 2.0f;
     MeshBuilder b;
     mesh_builder_init(&b, true, false, true);
-    if (mesh_bool(n, "side", true)) {
+    if (n->values[F_Cylinder_side].u.b) {
         uint32_t base = b.vertex_count;
         for (int i = 0; i <= MESH_CIRCLE_SEGMENTS; i++) {
             double s = (double)i / MESH_CIRCLE_SEGMENTS, d[3];
@@ -124,9 +126,9 @@ bool mesh_build_cylinder(const Node *n, Mesh *out)
             mesh_builder_triangle(&b, b0, t1, t0);
         }
     }
-    if (mesh_bool(n, "top", true))
+    if (n->values[F_Cylinder_top].u.b)
         disc(&b, radius, half, UP_Y, PLUS_X, MINUS_Z);
-    if (mesh_bool(n, "bottom", true))
+    if (n->values[F_Cylinder_bottom].u.b)
         disc(&b, radius, -half, DOWN_Y, PLUS_X, PLUS_Z);
     return mesh_builder_finish(&b, MESH_TRIANGLES, true, true, true, out);
 }
@@ -147,11 +149,11 @@ static void cone_normal(double s, float radius, float height, float out[3])
 
 bool mesh_build_cone(const Node *n, Mesh *out)
 {
-    float radius = fabsf(mesh_float(n, "bottomRadius", 1.0f));
-    float height = fabsf(mesh_float(n, "height", 2.0f)), half = height / 2.0f;
+    float radius = fabsf(n->values[F_Cone_bottomRadius].u.f);
+    float height = fabsf(n->values[F_Cone_height].u.f), half = height / 2.0f;
     MeshBuilder b;
     mesh_builder_init(&b, true, false, true);
-    if (mesh_bool(n, "side", true)) {
+    if (n->values[F_Cone_side].u.b) {
         uint32_t rim = b.vertex_count;
         for (int i = 0; i <= MESH_CIRCLE_SEGMENTS; i++) {
             double s = (double)i / MESH_CIRCLE_SEGMENTS, d[3];
@@ -174,7 +176,7 @@ bool mesh_build_cone(const Node *n, Mesh *out)
         for (uint32_t i = 0; i < MESH_CIRCLE_SEGMENTS; i++)
             mesh_builder_triangle(&b, rim + i, rim + i + 1, apex + i);
     }
-    if (mesh_bool(n, "bottom", true))
+    if (n->values[F_Cone_bottom].u.b)
         disc(&b, radius, -half, DOWN_Y, PLUS_X, PLUS_Z);
     return mesh_builder_finish(&b, MESH_TRIANGLES, true, true, true, out);
 }
@@ -183,7 +185,7 @@ bool mesh_build_cone(const Node *n, Mesh *out)
 
 bool mesh_build_sphere(const Node *n, Mesh *out)
 {
-    float radius = fabsf(mesh_float(n, "radius", 1.0f));
+    float radius = fabsf(n->values[F_Sphere_radius].u.f);
     const uint32_t columns = MESH_CIRCLE_SEGMENTS + 1;
     MeshBuilder b;
     mesh_builder_init(&b, true, false, true);

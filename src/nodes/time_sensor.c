@@ -24,12 +24,12 @@
  * that found it. */
 #include "behaviours.h"
 
+#include "catalog.h"
+
 #include <math.h>
 #include <stdlib.h>
 
 typedef struct {
-    int cycle_interval, enabled, loop, start_time, stop_time;
-    int cycle_time, fraction_changed, is_active, time;
     bool active;
     bool due;           /* startTime reached, not finished (see above) */
     bool start_given;   /* a startTime to wait for (an event, a later one) */
@@ -45,16 +45,6 @@ static bool ts_init(World *w, Node *n)
     TimeSensorState *s = calloc(1, sizeof *s);
     if (!s)
         return false;
-    const NodeType *t = n->type;
-    s->cycle_interval = node_type_field(t, "cycleInterval");
-    s->enabled = node_type_field(t, "enabled");
-    s->loop = node_type_field(t, "loop");
-    s->start_time = node_type_field(t, "startTime");
-    s->stop_time = node_type_field(t, "stopTime");
-    s->cycle_time = node_type_field(t, "cycleTime");
-    s->fraction_changed = node_type_field(t, "fraction_changed");
-    s->is_active = node_type_field(t, "isActive");
-    s->time = node_type_field(t, "time");
     world_set_state(w, n, s);
     return true;
 }
@@ -69,9 +59,9 @@ static double fv(const Node *n, int k) { return n->values[k].u.t; }
 
 /* 6.50: f = fractionalPart((t - startTime) / cycleInterval), except 1 at
  * the end of a cycle after startTime. */
-static float fraction_at(const Node *n, const TimeSensorState *s, double t)
+static float fraction_at(const Node *n, double t)
 {
-    double start = fv(n, s->start_time), cycle = fv(n, s->cycle_interval);
+    double start = fv(n, F_TimeSensor_startTime), cycle = fv(n, F_TimeSensor_cycleInterval);
     double temp = (t - start) / cycle;
     double f = temp - floor(temp);
     if (f == 0.0 && t > start)
@@ -79,9 +69,9 @@ static float fraction_at(const Node *n, const TimeSensorState *s, double t)
     return (float)f;
 }
 
-static double cycle_begin(const Node *n, const TimeSensorState *s, double t)
+static double cycle_begin(const Node *n, double t)
 {
-    double start = fv(n, s->start_time), cycle = fv(n, s->cycle_interval);
+    double start = fv(n, F_TimeSensor_startTime), cycle = fv(n, F_TimeSensor_cycleInterval);
     return start + floor((t - start) / cycle) * cycle;
 }
 
@@ -90,8 +80,7 @@ static void emit_bool(World *w, Node *n, int field, bool b)
     Value v;
     value_init(&v, VT_SFBool);
     v.u.b = b;
-    n->values[field] = v; /* an eventOut's last value */
-    world_emit(w, n, field, &v);
+    world_send_out(w, n, field, &v);
 }
 
 static void emit_time(World *w, Node *n, int field, double t)
@@ -99,50 +88,48 @@ static void emit_time(World *w, Node *n, int field, double t)
     Value v;
     value_init(&v, VT_SFTime);
     v.u.t = t;
-    n->values[field] = v;
-    world_emit(w, n, field, &v);
+    world_send_out(w, n, field, &v);
 }
 
-static void emit_fraction(World *w, Node *n, const TimeSensorState *s, float f)
+static void emit_fraction(World *w, Node *n, float f)
 {
     Value v;
     value_init(&v, VT_SFFloat);
     v.u.f = f;
-    n->values[s->fraction_changed] = v;
-    world_emit(w, n, s->fraction_changed, &v);
+    world_send_out(w, n, F_TimeSensor_fraction_changed, &v);
 }
 
 /* Final events evaluated at time `end`, then isActive FALSE. */
 static void finish(World *w, Node *n, TimeSensorState *s, double end)
 {
-    emit_fraction(w, n, s, fraction_at(n, s, end));
-    emit_time(w, n, s->time, end);
+    emit_fraction(w, n, fraction_at(n, end));
+    emit_time(w, n, F_TimeSensor_time, end);
     s->active = false;
     s->due = false;
     s->stopped = true;
     s->stopped_at = world_now(w);
-    emit_bool(w, n, s->is_active, false);
+    emit_bool(w, n, F_TimeSensor_isActive, false);
 }
 
-static bool running_at(const Node *n, const TimeSensorState *s, double now)
+static bool running_at(const Node *n, double now)
 {
-    double start = fv(n, s->start_time), stop = fv(n, s->stop_time);
-    double cycle = fv(n, s->cycle_interval);
+    double start = fv(n, F_TimeSensor_startTime), stop = fv(n, F_TimeSensor_stopTime);
+    double cycle = fv(n, F_TimeSensor_cycleInterval);
     if (!(cycle > 0.0) || now < start)
         return false; /* 6.50: cycleInterval <= 0 is undefined: never runs */
     if (stop > start && now >= stop)
         return false;
-    return n->values[s->loop].u.b || now < start + cycle;
+    return n->values[F_TimeSensor_loop].u.b || now < start + cycle;
 }
 
 /* When an active sensor's run ends: the end of its cycle (loop FALSE) or
  * its stopTime (when later than startTime), whichever is first. */
 static double end_time(const Node *n, const TimeSensorState *s)
 {
-    double start = fv(n, s->start_time), stop = fv(n, s->stop_time);
+    double start = fv(n, F_TimeSensor_startTime), stop = fv(n, F_TimeSensor_stopTime);
     double end = INFINITY;
-    if (!n->values[s->loop].u.b)
-        end = s->cycle_start + fv(n, s->cycle_interval);
+    if (!n->values[F_TimeSensor_loop].u.b)
+        end = s->cycle_start + fv(n, F_TimeSensor_cycleInterval);
     if (stop > start && stop < end)
         end = stop;
     return end;
@@ -153,11 +140,11 @@ static void ts_tick(World *w, Node *n, double now)
     TimeSensorState *s = world_state(w, n);
     if (!s)
         return;
-    double start = fv(n, s->start_time);
+    double start = fv(n, F_TimeSensor_startTime);
     if (s->active && s->ticked && s->last_tick == now)
         return; /* evaluated again this tick (world_tick_again): done */
     if (!s->ticked) {
-        s->due = n->values[s->loop].u.b && running_at(n, s, now);
+        s->due = n->values[F_TimeSensor_loop].u.b && running_at(n, now);
         if (start > now)
             s->start_given = true; /* a start after the load */
     }
@@ -167,12 +154,12 @@ static void ts_tick(World *w, Node *n, double now)
     }
     s->ticked = true;
     s->last_tick = now;
-    if (!n->values[s->enabled].u.b)
+    if (!n->values[F_TimeSensor_enabled].u.b)
         return;
     if (!s->active) {
         if (!s->due)
             return;
-        if (!running_at(n, s, now)) {
+        if (!running_at(n, now)) {
             s->due = false; /* it ended while disabled */
             return;
         }
@@ -182,11 +169,11 @@ static void ts_tick(World *w, Node *n, double now)
         if (s->stopped && s->stopped_at == now)
             return;
         s->active = true;
-        s->cycle_start = cycle_begin(n, s, now);
-        emit_bool(w, n, s->is_active, true);
-        emit_time(w, n, s->cycle_time, s->cycle_start);
-        emit_fraction(w, n, s, fraction_at(n, s, now));
-        emit_time(w, n, s->time, now);
+        s->cycle_start = cycle_begin(n, now);
+        emit_bool(w, n, F_TimeSensor_isActive, true);
+        emit_time(w, n, F_TimeSensor_cycleTime, s->cycle_start);
+        emit_fraction(w, n, fraction_at(n, now));
+        emit_time(w, n, F_TimeSensor_time, now);
         return;
     }
     double end = end_time(n, s);
@@ -194,13 +181,13 @@ static void ts_tick(World *w, Node *n, double now)
         finish(w, n, s, end);
         return;
     }
-    double begin = cycle_begin(n, s, now);
+    double begin = cycle_begin(n, now);
     if (begin > s->cycle_start) {
         s->cycle_start = begin;
-        emit_time(w, n, s->cycle_time, begin);
+        emit_time(w, n, F_TimeSensor_cycleTime, begin);
     }
-    emit_fraction(w, n, s, fraction_at(n, s, now));
-    emit_time(w, n, s->time, now);
+    emit_fraction(w, n, fraction_at(n, now));
+    emit_time(w, n, F_TimeSensor_time, now);
 }
 
 static bool ts_event_in(World *w, Node *n, int field, const Value *v)
@@ -209,7 +196,7 @@ static bool ts_event_in(World *w, Node *n, int field, const Value *v)
     if (!s)
         return false;
     double now = world_now(w);
-    if (s->active && field == s->start_time && now >= end_time(n, s)) {
+    if (s->active && field == F_TimeSensor_startTime && now >= end_time(n, s)) {
         /* its run ends at this timestamp, which it has not been evaluated
          * at yet (it comes later in the file): it ends first, then takes
          * the startTime as an inactive sensor, as in the other order */
@@ -219,29 +206,29 @@ static bool ts_event_in(World *w, Node *n, int field, const Value *v)
         /* inactive: every exposedField takes its event; a startTime is
          * waited for, and one already reached after this tick evaluated
          * the sensor is evaluated at the end of the tick */
-        if (field == s->start_time) {
+        if (field == F_TimeSensor_startTime) {
             s->start_given = true;
             if (v->u.t <= now && s->ticked && s->last_tick == now)
                 world_tick_again(w, n);
         }
         return false;
     }
-    if (field == s->start_time || field == s->cycle_interval)
+    if (field == F_TimeSensor_startTime || field == F_TimeSensor_cycleInterval)
         return true; /* 6.50: ignored while active, no _changed */
-    if (field == s->stop_time) {
-        if (v->u.t <= fv(n, s->start_time))
+    if (field == F_TimeSensor_stopTime) {
+        if (v->u.t <= fv(n, F_TimeSensor_startTime))
             return true; /* 4.6.9: ignored */
         world_set_field(w, n, field, v);
         if (v->u.t <= now)
             finish(w, n, s, now); /* as if stopTime were now */
         return true;
     }
-    if (field == s->loop && !v->u.b) {
+    if (field == F_TimeSensor_loop && !v->u.b) {
         /* 4.6.9: runs to the end of the cycle it is in now */
-        s->cycle_start = cycle_begin(n, s, now);
+        s->cycle_start = cycle_begin(n, now);
         return false;
     }
-    if (field == s->enabled && !v->u.b) {
+    if (field == F_TimeSensor_enabled && !v->u.b) {
         /* 6.50: send the outputs at now, isActive FALSE, then disable; it
          * stays due, so enabling it again lets it run on */
         finish(w, n, s, now);

@@ -14,12 +14,6 @@ const Node *node_standing_for(const Node *n)
     return n && n->type->proto ? NULL : n;
 }
 
-const Value *node_field(const Node *n, const char *name)
-{
-    int k = node_type_field(n->type, name);
-    return k >= 0 ? &n->values[k] : NULL;
-}
-
 static bool is_type(const Node *n, StandardNode type) { return n->type->standard == (int)type; }
 
 /* 6.52: P' = T C R SR S -SR -C P */
@@ -118,7 +112,7 @@ static void walk_shape(Walk *w, const Node *n, const Mat4 *m)
 /* 6.26: the level whose range interval holds the viewer's distance. */
 static const Node *lod_level(Walk *w, const Node *n, const Mat4 *m)
 {
-    const Value *levels = node_known(n, WF_level), *range = node_field(n, "range");
+    const Value *levels = node_known(n, WF_level), *range = &n->values[F_LOD_range];
     size_t count = levels->u.mf.count;
     if (!count)
         return NULL;
@@ -148,7 +142,7 @@ static void billboard_matrix(Walk *w, const Node *n, Mat4 *m)
         return;
     double e[3];
     mat4_point(&inv, w->f->eye, e);
-    const float *ax = node_field(n, "axisOfRotation")->u.v;
+    const float *ax = n->values[F_Billboard_axisOfRotation].u.v;
     double a[3] = { ax[0], ax[1], ax[2] }, al = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
     if (al == 0.0) {
         /* 6.6 viewer-aligned: local Z towards the viewer, Y as near the
@@ -261,8 +255,8 @@ static void place_viewer(Frame *f)
     Mat4 cam;
     mat4_identity(&cam);
     if (f->viewpoint) {
-        const float *p = node_field(f->viewpoint, "position")->u.v;
-        const float *o = node_field(f->viewpoint, "orientation")->u.v;
+        const float *p = f->viewpoint->values[F_Viewpoint_position].u.v;
+        const float *o = f->viewpoint->values[F_Viewpoint_orientation].u.v;
         cam = f->viewpoint_model;
         mat4_translate(&cam, p[0], p[1], p[2]);
         mat4_rotate(&cam, o[0], o[1], o[2], o[3]);

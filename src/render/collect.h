@@ -55,8 +55,6 @@ void frame_free(Frame *frame);
  * followed through nested instances; n itself otherwise. */
 const Node *node_standing_for(const Node *n);
 
-/* Field access by name, for readability in the renderer. */
-const Value *node_field(const Node *n, const char *name);
 /* The same for the fields every frame reads (registry.h). */
 static inline const Value *node_known(const Node *n, WellKnownField name)
 {

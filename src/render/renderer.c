@@ -462,7 +462,7 @@ static bool translucent(const TexturePixels *t)
  * an int with the high byte first (5.5). */
 static bool pixel_texture(const Node *t, TexturePixels *out)
 {
-    const Image *img = &node_field(t, "image")->u.img;
+    const Image *img = &t->values[F_PixelTexture_image].u.img;
     if (img->width <= 0 || img->height <= 0 || img->components < 1)
         return false;
     size_t n = (size_t)img->width * (size_t)img->height;
@@ -497,7 +497,7 @@ static bool pixel_texture(const Node *t, TexturePixels *out)
  * one, why the first URL failed goes to why. */
 static bool image_texture(const Node *t, const char *base, TexturePixels *out, char *why, size_t whyn)
 {
-    const Value *urls = node_field(t, "url");
+    const Value *urls = &t->values[F_ImageTexture_url];
     for (size_t k = 0; k < urls->u.mf.count; k++) {
         const char *url = ((char **)urls->u.mf.data)[k];
         char *fragment = NULL;
@@ -548,8 +548,8 @@ static bool image_texture(const Node *t, const char *base, TexturePixels *out, c
  * "none" (components 0), so it is not read again every frame. */
 static GpuTexture *texture_for(Renderer *r, const Node *t, const char *base)
 {
-    bool pixel = strcmp(t->type->name, "PixelTexture") == 0;
-    if (!pixel && strcmp(t->type->name, "ImageTexture") != 0)
+    bool pixel = t->type->standard == STANDARD_PixelTexture;
+    if (!pixel && t->type->standard != STANDARD_ImageTexture)
         return NULL; /* MovieTexture: the texture issue */
     uint32_t sig = t->changes;
     GpuTexture *g = NULL;
@@ -570,7 +570,7 @@ static GpuTexture *texture_for(Renderer *r, const Node *t, const char *base)
     TexturePixels tp = { NULL, 0, 0, 0 };
     char why[512] = "";
     bool ok = pixel ? pixel_texture(t, &tp) : image_texture(t, base, &tp, why, sizeof why);
-    size_t urls = pixel ? 0 : node_field(t, "url")->u.mf.count;
+    size_t urls = pixel ? 0 : t->values[F_ImageTexture_url].u.mf.count;
     if (!ok && urls && r->warnings) {
         /* once per texture (it is kept as none), at the statement of the
          * file that holds it: a node copied into a PROTO instance is
@@ -595,7 +595,8 @@ static GpuTexture *texture_for(Renderer *r, const Node *t, const char *base)
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, tp.width, tp.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, tp.rgba);
     free(tp.rgba);
-    bool rs = node_field(t, "repeatS")->u.b, rt = node_field(t, "repeatT")->u.b;
+    bool rs = t->values[pixel ? F_PixelTexture_repeatS : F_ImageTexture_repeatS].u.b;
+    bool rt = t->values[pixel ? F_PixelTexture_repeatT : F_ImageTexture_repeatT].u.b;
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, rs ? GL_REPEAT : GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, rt ? GL_REPEAT : GL_CLAMP_TO_EDGE);
     /* PixelTextures are small and exact: nearest; images: mipmapped */
@@ -612,12 +613,12 @@ static GpuTexture *texture_for(Renderer *r, const Node *t, const char *base)
 
 bool renderer_headlight_on(const Frame *f)
 {
-    return f->navigation ? node_field(f->navigation, "headlight")->u.b : true;
+    return f->navigation ? f->navigation->values[F_NavigationInfo_headlight].u.b : true;
 }
 
 double renderer_vertical_fov(const Frame *f, int width, int height)
 {
-    double fov = f->viewpoint ? node_field(f->viewpoint, "fieldOfView")->u.f : 0.785398;
+    double fov = f->viewpoint ? f->viewpoint->values[F_Viewpoint_fieldOfView].u.f : 0.785398;
     if (!(fov > 0.0 && fov < 3.14159))
         fov = 0.785398;
     if (width >= height)
@@ -927,8 +928,8 @@ static void draw_background(Renderer *r, const Frame *f, const Mat4 *projection)
         return;
     Program *p = &r->background;
     glUseProgram(p->id);
-    const Value *sky = node_field(bg, "skyColor"), *ground = node_field(bg, "groundColor");
-    const Value *sa = node_field(bg, "skyAngle"), *ga = node_field(bg, "groundAngle");
+    const Value *sky = &bg->values[F_Background_skyColor], *ground = &bg->values[F_Background_groundColor];
+    const Value *sa = &bg->values[F_Background_skyAngle], *ga = &bg->values[F_Background_groundAngle];
     int ns = (int)(sky->u.mf.count < 16 ? sky->u.mf.count : 16);
     int ng = (int)(ground->u.mf.count < 16 ? ground->u.mf.count : 16);
     glUniform1i(loc(p, "u_sky_count"), ns);
@@ -1400,10 +1401,10 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
     /* 6.29: near at avatarSize[0] / 2, far at visibilityLimit or past all */
     double near = 0.125, limit = 0.0;
     if (f->navigation) {
-        const Value *av = node_field(f->navigation, "avatarSize");
+        const Value *av = &f->navigation->values[F_NavigationInfo_avatarSize];
         if (av->u.mf.count > 0 && ((float *)av->u.mf.data)[0] > 0.0f)
             near = ((float *)av->u.mf.data)[0] / 2.0;
-        limit = node_field(f->navigation, "visibilityLimit")->u.f;
+        limit = f->navigation->values[F_NavigationInfo_visibilityLimit].u.f;
     }
     double far = limit > near ? limit : far_plane(f, draws, n, near);
     Mat4 projection, vp;
