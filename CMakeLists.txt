@@ -56,6 +56,7 @@ add_library(vrml_nodes STATIC
   src/nodes/geometry_events.c
   src/nodes/grouping.c
   src/nodes/interpolators.c
+  src/nodes/matrix.c
   src/nodes/mesh.c
   src/nodes/mesh_extrusion.c
   src/nodes/mesh_faceset.c
@@ -64,6 +65,7 @@ add_library(vrml_nodes STATIC
   src/nodes/mesh_primitives.c
   src/nodes/mesh_weld.c
   src/nodes/node_traits.c
+  src/nodes/scene_walk.c
   src/nodes/time_sensor.c
   src/nodes/triangulate.c)
 target_link_libraries(vrml_nodes PUBLIC vrml_events)
@@ -105,22 +107,37 @@ set_target_properties(vrml_image PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
 target_link_libraries(vrml_image PRIVATE PkgConfig::OIIO)
 
-add_library(vrml_render STATIC
+# GL drawing: the renderer and what it draws with, the GL loader. It links
+# no OSMesa, OpenImageIO or SHA-256, so a windowed player can use it.
+add_library(vrml_gl STATIC
+  src/render/appearance.c
+  src/render/background.c
   src/render/batch.c
+  src/render/camera.c
   src/render/cull.c
   src/render/framebuffers.c
-  src/render/collect.c
-  src/render/context_osmesa.c
+  src/render/gpu_geometry.c
+  src/render/light_lists.c
   src/render/light_params.c
-  src/render/matrix.c
   src/render/peel.c
+  src/render/plan.c
+  src/render/programs.c
   src/render/renderer.c
   src/render/shaders.c
+  src/render/texture_images.c
+  src/render/textures.c)
+target_link_libraries(vrml_gl PUBLIC vrml_nodes vrml_render_math vrml_glad)
+
+# Headless: the OSMesa context, snapshots (PNG through OpenImageIO,
+# SHA-256 digests), image files for textures.
+add_library(vrml_headless STATIC
+  src/render/context_osmesa.c
+  src/render/headless.c
   src/render/snapshot.c)
-target_link_libraries(vrml_render PUBLIC vrml_nodes vrml_render_math vrml_glad vrml_image vrml_sha256 PkgConfig::OSMESA)
+target_link_libraries(vrml_headless PUBLIC vrml_gl vrml_image vrml_sha256 PkgConfig::OSMESA)
 
 add_executable(vrml-snap src/app/snap_main.c src/app/options.c src/app/snap_cmd.c)
-target_link_libraries(vrml-snap PRIVATE vrml_render)
+target_link_libraries(vrml-snap PRIVATE vrml_headless)
 
 include(CTest)
 if(BUILD_TESTING)

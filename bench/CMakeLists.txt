@@ -8,4 +8,4 @@ add_executable(bench_events bench_events.c)
 target_link_libraries(bench_events PRIVATE vrml_nodes)
 
 add_executable(bench_snap bench_snap.c)
-target_link_libraries(bench_snap PRIVATE vrml_render)
+target_link_libraries(bench_snap PRIVATE vrml_headless)

@@ -20,7 +20,7 @@
 #include "bench_clock.h"
 #include "../src/render/context.h"
 #include "../src/render/gl.h"
-#include "../src/render/renderer.h"
+#include "../src/render/headless.h"
 #include "../src/render/snapshot.h"
 
 #include <stdio.h>
@@ -105,7 +105,7 @@ static void run(const Registry *reg, const char *name, const char *text, size_t 
     sim_clock_init(&clock, 0);
     World *w = world_new(s, &clock.base);
     char err[1024];
-    Renderer *r = renderer_new(err, sizeof err);
+    Renderer *r = headless_renderer_new(err, sizeof err);
     if (!w || !r) {
         fprintf(stderr, "%s\n", err);
         exit(1);

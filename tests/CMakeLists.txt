@@ -39,6 +39,11 @@ add_test(NAME timeline_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/events/timelin
          $<TARGET_FILE:vrml> ${CMAKE_CURRENT_SOURCE_DIR}/events)
 add_test(NAME corpus_trace COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus_trace.sh
          $<TARGET_FILE:vrml> ${CORPUS} ${CORPUS_SECONDS}0)
+# The frame plan: the GL library's CPU part, run without a context.
+add_executable(test_plan test_plan.c)
+target_link_libraries(test_plan PRIVATE vrml_gl PkgConfig::CMOCKA)
+add_test(NAME test_plan COMMAND test_plan)
+
 add_executable(test_lighting test_lighting.c)
 target_link_libraries(test_lighting PRIVATE vrml_render_math PkgConfig::CMOCKA)
 add_test(NAME test_lighting COMMAND test_lighting)
@@ -55,7 +60,7 @@ add_test(NAME test_image_io COMMAND test_image_io)
 foreach(t test_cull test_render test_render_nodes test_animated test_corpus_snap test_geometry_events
   test_transparency)
   add_executable(${t} ${t}.c)
-  target_link_libraries(${t} PRIVATE vrml_render PkgConfig::CMOCKA)
+  target_link_libraries(${t} PRIVATE vrml_headless PkgConfig::CMOCKA)
 endforeach()
 add_test(NAME test_cull COMMAND test_cull)
 add_test(NAME test_render COMMAND test_render)
@@ -78,5 +83,5 @@ endif()
 # `ctest -L fast`: the unit tests and golden traces, a few seconds, for
 # the edit loop (no corpus, no GL). CI runs everything.
 set_tests_properties(test_catalog_spec test_parser test_numbers test_writer test_events test_mesh test_small_stack
-  worlds_check golden_traces timeline_errors test_lighting test_sha256 test_cull
+  worlds_check golden_traces timeline_errors test_lighting test_sha256 test_cull test_plan
   PROPERTIES LABELS fast)

@@ -7,7 +7,7 @@
 
 #include "../src/render/context.h"
 #include "../src/render/gl.h"
-#include "../src/render/renderer.h"
+#include "../src/render/headless.h"
 
 #include <stdio.h>
 
@@ -22,7 +22,7 @@ static int setup(void **state)
     static Gpu gpu;
     char err[512];
     gpu.ctx = offscreen_new(W, H, err, sizeof err);
-    gpu.r = gpu.ctx ? renderer_new(err, sizeof err) : NULL;
+    gpu.r = gpu.ctx ? headless_renderer_new(err, sizeof err) : NULL;
     if (!gpu.r) {
         fprintf(stderr, "%s\n", err);
         return -1;

@@ -14,10 +14,10 @@
 #include "test_util.h"
 
 #include "../src/events/world.h"
-#include "../src/render/collect.h"
+#include "../src/nodes/scene_walk.h"
 #include "../src/render/context.h"
 #include "../src/render/gl.h"
-#include "../src/render/renderer.h"
+#include "../src/render/headless.h"
 #include "../src/render/snapshot.h"
 
 #include <stdlib.h>
@@ -56,7 +56,7 @@ static void test_fields_and_pixels_follow_the_interpolators(void **state)
     char err[512];
     OffscreenContext *ctx = offscreen_new(W, H, err, sizeof err);
     assert_non_null(ctx);
-    Renderer *r = renderer_new(err, sizeof err);
+    Renderer *r = headless_renderer_new(err, sizeof err);
     assert_non_null(r);
     Parsed p;
     parsed_text(&p, world);

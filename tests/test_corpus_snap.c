@@ -11,7 +11,7 @@
 #include "../src/events/world.h"
 #include "../src/render/context.h"
 #include "../src/render/gl.h"
-#include "../src/render/renderer.h"
+#include "../src/render/headless.h"
 #include "../src/render/snapshot.h"
 
 #include <stdlib.h>
@@ -55,7 +55,7 @@ static void test_every_corpus_world_snaps(void **state)
         SimClock clock;
         sim_clock_init(&clock, 0);
         World *w = world_new(s, &clock.base);
-        Renderer *r = renderer_new(err, sizeof err);
+        Renderer *r = headless_renderer_new(err, sizeof err);
         char jsonl_path[300];
         snprintf(jsonl_path, sizeof jsonl_path, "%s/snapshots.jsonl", dir);
         FILE *jsonl = fopen(jsonl_path, "w");

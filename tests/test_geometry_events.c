@@ -5,7 +5,7 @@
 #include "test_util.h"
 
 #include "../src/events/world.h"
-#include "../src/render/collect.h"
+#include "../src/nodes/scene_walk.h"
 
 #define W 96
 #define H 72

@@ -11,7 +11,7 @@
 #include "test_util.h"
 
 #include "../src/events/world.h"
-#include "../src/render/collect.h"
+#include "../src/nodes/scene_walk.h"
 #include "../src/render/context.h"
 #include "../src/render/gl.h"
 #include "../src/render/lighting.h"

@@ -6,7 +6,7 @@
 #include "test_util.h"
 
 #include "../src/events/bindable.h"
-#include "../src/render/collect.h"
+#include "../src/nodes/scene_walk.h"
 #include "../src/render/context.h"
 #include "../src/render/gl.h"
 #include "../src/render/image_io.h"

@@ -16,7 +16,7 @@
 #include "../events/world.h"
 #include "../nodes/catalog.h"
 #include "../render/context.h"
-#include "../render/renderer.h"
+#include "../render/headless.h"
 #include "../render/snapshot.h"
 
 #include <errno.h>
@@ -203,7 +203,7 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
         goto cleanup;
     }
     ctx = offscreen_new(width * ss, height * ss, err, sizeof err);
-    r = ctx ? renderer_new(err, sizeof err) : NULL;
+    r = ctx ? headless_renderer_new(err, sizeof err) : NULL;
     rgb = malloc((size_t)width * (size_t)height * 3);
     if (!ctx || !r || !rgb) {
         fprintf(stderr, "vrml snap: %s\n", ctx && r ? "out of memory" : err);

@@ -20,6 +20,11 @@ Scene *scene_new(const Registry *registry, const char *url)
     if (!s)
         return NULL;
     s->registry = registry;
+    /* the one process-wide counter: it names scenes apart in caches, so a
+     * new scene at a freed one's address is not taken for it; its values
+     * never reach output */
+    static _Atomic uint32_t serials;
+    s->serial = ++serials;
     s->url = str_dup(url ? url : "-");
     if (!s->url) {
         free(s);
@@ -121,6 +126,7 @@ Node *scene_new_node(Scene *s, const NodeType *t)
         }
     }
     n->id = (uint32_t)s->node_count;
+    n->serial = s->serial;
     if (!push((void ***)&s->nodes, &s->node_count, &s->node_cap, n)) {
         node_free(n);
         return NULL;

@@ -56,6 +56,7 @@ struct Node {
     char *name;                 /* DEF name, owned; NULL if none */
     Value *values;              /* type->field_count values, owned */
     uint32_t id;                /* creation order in the scene, from 0 */
+    uint32_t serial;            /* its scene's (Scene.serial) */
     int line, col;
     IsLink *is;                 /* only on nodes of PROTO bodies */
     int is_count;
@@ -92,6 +93,7 @@ typedef struct ProtoDef {
 
 typedef struct Scene {
     const Registry *registry;
+    uint32_t serial;            /* unique in the process, never reused */
     char *url;                  /* where it was read from; owned */
     StatementList statements;   /* the file's top level, in order */
     Node **nodes; size_t node_count, node_cap;
@@ -116,6 +118,11 @@ bool scene_adopt_external(Scene *s, Scene *ext);
 
 bool statements_append(StatementList *l, StatementKind kind, void *item);
 void statements_free(StatementList *l);
+
+/* A key that names a node for as long as the process runs: its scene's
+ * serial and its id. Caches keyed by it (the renderer's) never take a
+ * node for another one that sits where a freed one was. */
+static inline uint64_t node_key(const Node *n) { return (uint64_t)n->serial << 32 | n->id; }
 
 /* The one way a field's value changes after parsing (events, behaviours):
  * the node takes a copy of v (or, for node_take_value, v itself, which is

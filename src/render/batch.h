@@ -5,7 +5,7 @@
 #ifndef VRML_BATCH_H
 #define VRML_BATCH_H
 
-#include "matrix.h"
+#include "../nodes/matrix.h"
 
 #include <stdbool.h>
 #include <stddef.h>

@@ -12,7 +12,7 @@
 #ifndef VRML_CULL_H
 #define VRML_CULL_H
 
-#include "matrix.h"
+#include "../nodes/matrix.h"
 
 #include <stdbool.h>
 #include <stddef.h>

@@ -4,7 +4,7 @@
 #ifndef VRML_LIGHT_PARAMS_H
 #define VRML_LIGHT_PARAMS_H
 
-#include "collect.h"
+#include "../nodes/scene_walk.h"
 #include "lighting.h"
 
 void light_params(const LightItem *li, Light *out);

@@ -5,8 +5,9 @@
 #ifndef VRML_RENDERER_H
 #define VRML_RENDERER_H
 
-#include "collect.h"
+#include "../nodes/scene_walk.h"
 #include "../core/diag.h"
+#include "texture_images.h"
 
 #include <stdbool.h>
 #include <stddef.h>
@@ -16,9 +17,9 @@ typedef struct Renderer Renderer;
 /* A GL context must be current. */
 Renderer *renderer_new(char *err, size_t errn);
 void renderer_free(Renderer *r);
-/* Forgets every mesh, batch and texture. The caches are keyed by node, so
- * call it before drawing another scene: a node of a new scene may sit
- * where a freed one was. */
+/* Forgets every mesh, batch and texture, to free their memory at once.
+ * The caches are keyed by node_key, so a new scene need not call it: no
+ * node of it is taken for one of a scene drawn before. */
 void renderer_reset(Renderer *r);
 
 /* How opaque lit shapes are lit (framebuffers.h): AUTO defers when they have
@@ -42,6 +43,10 @@ void renderer_set_culling(Renderer *r, RenderCulling how);
  * (the default) keeps none. Set it before the first frame: what was
  * tried without it is not reported later. */
 void renderer_report_to(Renderer *r, DiagList *warnings);
+
+/* How ImageTexture files are read (texture_images.h); none by default,
+ * and then every ImageTexture is drawn untextured, with its warning. */
+void renderer_set_image_reader(Renderer *r, const ImageReader *reader);
 
 /* Shader programs are linked per variant and per number of lights of
  * each kind, when first needed, and kept; past n of them (at most and by
@@ -70,10 +75,5 @@ RenderStats renderer_stats(const Renderer *r);
 /* Draws the frame, width x height, through the renderer's own
  * framebuffer into framebuffer 0 (the context's), which it leaves bound. */
 bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err, size_t errn);
-
-/* The headlight (NavigationInfo.headlight, 4.6.6) as the last frame had it. */
-bool renderer_headlight_on(const Frame *f);
-/* 6.53 fieldOfView is the smaller of the two angles: the vertical one. */
-double renderer_vertical_fov(const Frame *f, int width, int height);
 
 #endif

@@ -5,6 +5,7 @@
 #include "context.h"
 #include "gl.h"
 #include "image_io.h"
+#include "camera.h"
 #include "renderer.h"
 #include "light_params.h"
 #include "../core/value_print.h"
@@ -181,7 +182,7 @@ bool snapshot_take(Renderer *r, OffscreenContext *ctx, const SnapshotSink *sink,
     if (ok) {
         glFinish();
         to_rgb(offscreen_pixels(ctx), width, height, ss, rgb);
-        ok = snapshot_write(sink, index, t, rgb, width, height, w, s, &f, renderer_headlight_on(&f), err, errn);
+        ok = snapshot_write(sink, index, t, rgb, width, height, w, s, &f, camera_headlight_on(&f), err, errn);
     }
     frame_free(&f);
     return ok;

@@ -6,7 +6,7 @@
 #define VRML_SNAPSHOT_H
 
 #include "../events/world.h"
-#include "collect.h"
+#include "../nodes/scene_walk.h"
 
 #include <stdio.h>
 

@@ -55,7 +55,15 @@ void frame_free(Frame *frame);
  * followed through nested instances; n itself otherwise. */
 const Node *node_standing_for(const Node *n);
 
-/* The same for the fields every frame reads (registry.h). */
+/* The node in SFNode field `name` of n, standing for itself
+ * (node_standing_for), or NULL. */
+const Node *node_in_field(const Node *n, WellKnownField name);
+/* The same when it is of standard type `type` (catalog.h): a node of
+ * another kind there is only a warning when read (a Box as a material),
+ * and then it is as if the field were NULL. */
+const Node *node_typed_in_field(const Node *n, WellKnownField name, int type);
+
+/* The fields every frame reads (registry.h). */
 static inline const Value *node_known(const Node *n, WellKnownField name)
 {
     int k = n->type->well_known[name];

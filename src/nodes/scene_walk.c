@@ -1,8 +1,8 @@
 /* The scene walk that prepares a frame. See collect.h. */
-#include "collect.h"
+#include "scene_walk.h"
 #include "../core/alloc.h"
 
-#include "../nodes/catalog.h"
+#include "catalog.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,6 +12,18 @@ const Node *node_standing_for(const Node *n)
     for (int depth = 0; n && n->type->proto && depth <= SCENE_MAX_PROTO_DEPTH; depth++)
         n = n->instance && n->instance->root_count ? n->instance->roots[0] : NULL;
     return n && n->type->proto ? NULL : n;
+}
+
+const Node *node_in_field(const Node *n, WellKnownField name)
+{
+    const Value *v = node_known(n, name);
+    return v && v->type == VT_SFNode && v->u.node ? node_standing_for(v->u.node) : NULL;
+}
+
+const Node *node_typed_in_field(const Node *n, WellKnownField name, int type)
+{
+    const Node *c = node_in_field(n, name);
+    return c && c->type->standard == type ? c : NULL;
 }
 
 static bool is_type(const Node *n, StandardNode type) { return n->type->standard == (int)type; }

@@ -1,0 +1,72 @@
+/* The Background (background.h). */
+#include "background.h"
+
+#include "../nodes/catalog.h"
+#include "shaders.h"
+
+#include <string.h>
+
+bool background_init(Background *b, char *err, size_t errn)
+{
+    memset(b, 0, sizeof *b);
+    name_map_init(&b->program.locations);
+    b->program.id = program_link("", background_vertex_shader, background_fragment_shader, false, err, errn);
+    if (!b->program.id)
+        return false;
+    glGenVertexArrays(1, &b->vao);
+    return true;
+}
+
+void background_free(Background *b)
+{
+    if (b->program.id)
+        glDeleteProgram(b->program.id);
+    name_map_free(&b->program.locations);
+    if (b->vao)
+        glDeleteVertexArrays(1, &b->vao);
+    memset(b, 0, sizeof *b);
+}
+
+static int capped(const Value *v)
+{
+    return (int)(v->u.mf.count < BACKGROUND_MAX_COLORS ? v->u.mf.count : BACKGROUND_MAX_COLORS);
+}
+
+void background_draw(Background *b, const Frame *f, const Mat4 *projection)
+{
+    const Node *bg = f->background;
+    if (!bg)
+        return;
+    Program *p = &b->program;
+    glUseProgram(p->id);
+    const Value *sky = &bg->values[F_Background_skyColor], *ground = &bg->values[F_Background_groundColor];
+    const Value *sa = &bg->values[F_Background_skyAngle], *ga = &bg->values[F_Background_groundAngle];
+    int ns = capped(sky), ng = capped(ground), nsa = capped(sa), nga = capped(ga);
+    glUniform1i(program_loc(p, "u_sky_count"), ns);
+    glUniform1i(program_loc(p, "u_ground_count"), ng);
+    if (ns)
+        glUniform3fv(program_loc(p, "u_sky"), ns, sky->u.mf.data);
+    if (ng)
+        glUniform3fv(program_loc(p, "u_ground"), ng, ground->u.mf.data);
+    if (nsa)
+        glUniform1fv(program_loc(p, "u_sky_angle"), nsa, sa->u.mf.data);
+    if (nga)
+        glUniform1fv(program_loc(p, "u_ground_angle"), nga, ga->u.mf.data);
+    /* directions: clip -> eye -> world (rotation only) -> background */
+    Mat4 rot = f->view, bgrot = f->background_model, vp, inv;
+    rot.m[12] = rot.m[13] = rot.m[14] = 0.0;
+    bgrot.m[12] = bgrot.m[13] = bgrot.m[14] = 0.0;
+    mat4_mul(projection, &rot, &vp);
+    mat4_mul(&vp, &bgrot, &vp);
+    if (!mat4_invert(&vp, &inv))
+        return;
+    float m[16];
+    mat4_to_float(&inv, m);
+    glUniformMatrix4fv(program_loc(p, "u_inverse_rotation"), 1, GL_FALSE, m);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE); /* a mirrored shape of the last frame left GL_CW */
+    glBindVertexArray(b->vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glEnable(GL_DEPTH_TEST);
+}

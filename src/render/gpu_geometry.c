@@ -1,0 +1,337 @@
+/* Meshes, batches and culled index buffers on the GPU (gpu_geometry.h). */
+#include "gpu_geometry.h"
+
+#include "../core/alloc.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static void drop_culled(Culled *c)
+{
+    for (int k = 0; k < CULLED_VIEWS; k++)
+        glDeleteBuffers(1, &c->views[k].ebo);
+}
+
+static void drop_mesh(GpuMesh *m)
+{
+    glDeleteVertexArrays(1, &m->vao);
+    glDeleteBuffers(5, m->buffers);
+    drop_culled(&m->culled);
+    free(m->facts.cpu_positions);
+    free(m->facts.cpu_normals);
+    free(m->facts.cpu_indices);
+}
+
+static void drop_batch(GpuBatch *b)
+{
+    glDeleteVertexArrays(1, &b->vao);
+    glDeleteBuffers(2, b->buffers);
+    drop_culled(&b->culled);
+    free(b->positions);
+    free(b->indices);
+}
+
+void gpu_geometry_init(GpuGeometry *g) { memset(g, 0, sizeof *g); }
+
+void gpu_geometry_reset(GpuGeometry *g)
+{
+    for (size_t k = 0; k < g->nmeshes; k++)
+        drop_mesh(&g->meshes[k]);
+    for (size_t k = 0; k < g->nbatches; k++)
+        drop_batch(&g->batches[k]);
+    g->nmeshes = g->nbatches = 0;
+    if (g->index_cap)
+        memset(g->index_keys, 0, g->index_cap * sizeof *g->index_keys);
+}
+
+void gpu_geometry_free(GpuGeometry *g)
+{
+    gpu_geometry_reset(g);
+    free(g->meshes);
+    free(g->batches);
+    free(g->index_keys);
+    free(g->index_slots);
+    memset(g, 0, sizeof *g);
+}
+
+/* The mesh index: thousands of shapes must not search the cache. Key 0
+ * (scene serials start at 1) marks a free slot. The map is internal; its
+ * order reaches nothing. */
+static size_t index_pos(const GpuGeometry *g, uint64_t key)
+{
+    size_t k = (size_t)(key * 0x9E3779B97F4A7C15ull >> 17) & (g->index_cap - 1);
+    while (g->index_keys[k] && g->index_keys[k] != key)
+        k = (k + 1) & (g->index_cap - 1);
+    return k;
+}
+
+static bool index_rebuild(GpuGeometry *g)
+{
+    size_t cap = 64;
+    while (cap < g->nmeshes * 2 + 2)
+        cap *= 2;
+    uint64_t *keys = calloc(cap, sizeof *keys);
+    size_t *slots = calloc(cap, sizeof *slots);
+    if (!keys || !slots) {
+        free(keys);
+        free(slots);
+        return false;
+    }
+    free(g->index_keys);
+    free(g->index_slots);
+    g->index_keys = keys;
+    g->index_slots = slots;
+    g->index_cap = cap;
+    for (size_t k = 0; k < g->nmeshes; k++) {
+        size_t p = index_pos(g, g->meshes[k].key);
+        keys[p] = g->meshes[k].key;
+        slots[p] = k;
+    }
+    return true;
+}
+
+/* What a mesh depends on: the geometry and its coord/normal/color/texCoord
+ * nodes (their change counters add up to a signature). */
+static uint32_t geometry_signature(const Node *n)
+{
+    uint32_t s = n->changes * 2654435761u;
+    static const WellKnownField parts[] = { WF_coord, WF_normal, WF_color, WF_texCoord };
+    for (int k = 0; k < 4; k++) {
+        const Node *p = node_in_field(n, parts[k]);
+        if (p)
+            s += (p->changes + 1u) * (uint32_t)(k + 3) * 40503u + (uint32_t)p->id;
+    }
+    return s;
+}
+
+void gpu_geometry_begin_frame(GpuGeometry *g)
+{
+    for (size_t k = 0; k < g->nmeshes; k++)
+        g->meshes[k].used = false;
+    for (size_t k = 0; k < g->nbatches; k++)
+        g->batches[k].used = false;
+}
+
+bool gpu_geometry_end_frame(GpuGeometry *g)
+{
+    for (size_t k = 0; k < g->nbatches;) {
+        if (!g->batches[k].used) {
+            drop_batch(&g->batches[k]);
+            g->batches[k] = g->batches[--g->nbatches];
+        } else {
+            k++;
+        }
+    }
+    /* meshes of geometry no longer drawn are dropped */
+    bool moved = false;
+    for (size_t k = 0; k < g->nmeshes;) {
+        if (!g->meshes[k].used) {
+            drop_mesh(&g->meshes[k]);
+            g->meshes[k] = g->meshes[--g->nmeshes];
+            moved = true;
+        } else {
+            k++;
+        }
+    }
+    return !moved || index_rebuild(g);
+}
+
+/* Copies the mesh to the slot's GL buffers, and for triangles a CPU copy
+ * (positions and indices for culling; normals too for batching). */
+static void upload(GpuMesh *slot, const Mesh *m)
+{
+    MeshFacts *f = &slot->facts;
+    f->primitive = m->primitive;
+    f->solid = m->solid;
+    f->index_count = m->index_count;
+    f->has_colors = m->colors != NULL;
+    f->has_normals = slot->has_normals = m->normals != NULL;
+    memcpy(f->bbox_min, m->bbox_min, sizeof f->bbox_min);
+    memcpy(f->bbox_max, m->bbox_max, sizeof f->bbox_max);
+    glGenVertexArrays(1, &slot->vao);
+    glBindVertexArray(slot->vao);
+    glGenBuffers(5, slot->buffers);
+    const float *arrays[4] = { m->positions, m->normals, m->colors, m->texcoords };
+    const int widths[4] = { 3, 3, 3, 2 };
+    for (int a = 0; a < 4; a++) {
+        if (!arrays[a]) {
+            glDisableVertexAttribArray((GLuint)a);
+            continue;
+        }
+        glBindBuffer(GL_ARRAY_BUFFER, slot->buffers[a]);
+        glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(m->vertex_count * (size_t)widths[a] * sizeof(float)),
+                     arrays[a], GL_STATIC_DRAW);
+        glVertexAttribPointer((GLuint)a, widths[a], GL_FLOAT, GL_FALSE, 0, NULL);
+        glEnableVertexAttribArray((GLuint)a);
+    }
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, slot->buffers[4]);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(m->index_count * sizeof(uint32_t)), m->indices,
+                 GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    if (m->primitive != MESH_TRIANGLES)
+        return;
+    bool batchable = !m->colors && m->vertex_count <= BATCH_MAX_MESH_VERTICES;
+    size_t pv = (size_t)m->vertex_count * 3 * sizeof(float);
+    f->cpu_positions = malloc(pv ? pv : 1);
+    f->cpu_normals = m->normals && batchable ? malloc(pv ? pv : 1) : NULL;
+    f->cpu_indices = malloc(m->index_count ? m->index_count * sizeof(uint32_t) : 1);
+    if (f->cpu_positions && f->cpu_indices && (!m->normals || !batchable || f->cpu_normals)) {
+        if (pv) {
+            memcpy(f->cpu_positions, m->positions, pv);
+            if (f->cpu_normals)
+                memcpy(f->cpu_normals, m->normals, pv);
+        }
+        if (m->index_count)
+            memcpy(f->cpu_indices, m->indices, m->index_count * sizeof(uint32_t));
+        f->cpu_vertices = m->vertex_count;
+    } else {
+        free(f->cpu_positions);
+        free(f->cpu_normals);
+        free(f->cpu_indices);
+        f->cpu_positions = f->cpu_normals = NULL;
+        f->cpu_indices = NULL;
+    }
+}
+
+size_t gpu_mesh_for(GpuGeometry *g, const Node *n)
+{
+    uint64_t key = node_key(n);
+    uint32_t sig = geometry_signature(n);
+    size_t slot = NO_INDEX;
+    if (g->index_cap) {
+        size_t p = index_pos(g, key);
+        if (g->index_keys[p])
+            slot = g->index_slots[p];
+    }
+    if (slot != NO_INDEX && g->meshes[slot].facts.signature == sig) {
+        g->meshes[slot].used = true;
+        return slot;
+    }
+    Mesh m;
+    if (!mesh_build(n, &m))
+        return NO_INDEX;
+    if (slot == NO_INDEX) {
+        if (!GROW(g->meshes, g->meshes_cap, g->nmeshes + 1, 64)) {
+            mesh_free(&m);
+            return NO_INDEX;
+        }
+        slot = g->nmeshes++;
+        g->meshes[slot].key = key;
+        if (g->nmeshes * 2 + 2 > g->index_cap) {
+            if (!index_rebuild(g)) {
+                g->nmeshes--;
+                mesh_free(&m);
+                return NO_INDEX;
+            }
+        } else {
+            size_t p = index_pos(g, key);
+            g->index_keys[p] = key;
+            g->index_slots[p] = slot;
+        }
+    } else {
+        drop_mesh(&g->meshes[slot]);
+    }
+    GpuMesh *s = &g->meshes[slot];
+    memset(s, 0, sizeof *s);
+    s->key = key;
+    s->facts.signature = sig;
+    s->used = true;
+    upload(s, &m);
+    mesh_free(&m);
+    return slot;
+}
+
+size_t gpu_batch_for(GpuGeometry *g, const Draw *draws, size_t n)
+{
+    BatchPart *parts = malloc(n * sizeof *parts);
+    if (!parts)
+        return NO_INDEX;
+    for (size_t k = 0; k < n; k++)
+        plan_batch_part(&draws[k], &parts[k]);
+    uint64_t sig = batch_signature(parts, n);
+    for (size_t k = 0; k < g->nbatches; k++)
+        if (g->batches[k].signature == sig && !g->batches[k].used) {
+            free(parts);
+            g->batches[k].used = true;
+            return k;
+        }
+    BatchData data;
+    bool ok = batch_merge(parts, n, &data);
+    free(parts);
+    if (!ok)
+        return NO_INDEX;
+    if (!GROW(g->batches, g->batches_cap, g->nbatches + 1, 8)) {
+        batch_data_free(&data);
+        return NO_INDEX;
+    }
+    GpuBatch *b = &g->batches[g->nbatches++];
+    memset(b, 0, sizeof *b);
+    b->signature = sig;
+    b->used = true;
+    b->index_count = (GLsizei)data.index_count;
+    glGenVertexArrays(1, &b->vao);
+    glBindVertexArray(b->vao);
+    glGenBuffers(2, b->buffers);
+    glBindBuffer(GL_ARRAY_BUFFER, b->buffers[0]);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)((size_t)data.vertex_count * BATCH_FLOATS * sizeof(float)),
+                 data.vertices, GL_STATIC_DRAW);
+    static const struct { GLuint attr; int width, offset; } layout[] = {
+        { 0, 3, 0 }, { 1, 3, 3 }, { 4, 3, 6 }, { 5, 3, 9 }, { 6, 3, 12 }, { 7, 3, 15 },
+    };
+    for (size_t k = 0; k < sizeof layout / sizeof layout[0]; k++) {
+        glVertexAttribPointer(layout[k].attr, layout[k].width, GL_FLOAT, GL_FALSE, BATCH_FLOATS * sizeof(float),
+                              (const void *)(uintptr_t)(layout[k].offset * sizeof(float)));
+        glEnableVertexAttribArray(layout[k].attr);
+    }
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b->buffers[1]);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(data.index_count * sizeof(uint32_t)), data.indices,
+                 GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    /* the positions and indices stay for culling (none: it draws all) */
+    b->positions = malloc((data.vertex_count ? data.vertex_count : 1) * 3 * sizeof(float));
+    if (b->positions) {
+        for (uint32_t v = 0; v < data.vertex_count; v++)
+            memcpy(b->positions + 3 * (size_t)v, data.vertices + (size_t)v * BATCH_FLOATS, 3 * sizeof(float));
+        b->indices = data.indices;
+        b->vertex_count = data.vertex_count;
+        data.indices = NULL;
+    }
+    batch_data_free(&data);
+    return g->nbatches - 1;
+}
+
+void gpu_culled_indices(Culled *c, bool cull, const CullView *view, const float *positions, uint32_t vertex_count,
+                        const uint32_t *indices, GLsizei count, GLuint *ebo, GLsizei *n, size_t *culled)
+{
+    *n = count;
+    if (!cull || !positions || !indices)
+        return;
+    uint64_t sig = cull_view_signature(view);
+    int k = 0;
+    while (k < CULLED_VIEWS && !(c->views[k].valid && c->views[k].signature == sig))
+        k++;
+    if (k == CULLED_VIEWS) {
+        k = (int)(c->next++ % CULLED_VIEWS);
+        c->views[k].valid = false;
+        uint32_t *kept = malloc((count ? (size_t)count : 1) * sizeof *kept);
+        size_t nk = kept ? cull_triangles(view, positions, vertex_count, indices, (size_t)count, kept) : SIZE_MAX;
+        if (nk != SIZE_MAX) {
+            if (!c->views[k].ebo)
+                glGenBuffers(1, &c->views[k].ebo);
+            /* not through GL_ELEMENT_ARRAY_BUFFER: that is the VAO's */
+            glBindBuffer(GL_COPY_WRITE_BUFFER, c->views[k].ebo);
+            glBufferData(GL_COPY_WRITE_BUFFER, (GLsizeiptr)(nk ? nk : 1) * (GLsizeiptr)sizeof *kept, kept,
+                         GL_STREAM_DRAW);
+            glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
+            c->views[k].count = (GLsizei)nk;
+            c->views[k].signature = sig;
+            c->views[k].valid = true;
+        }
+        free(kept);
+    }
+    if (c->views[k].valid) {
+        *ebo = c->views[k].ebo;
+        *n = c->views[k].count;
+        *culled += (size_t)(count - *n) / 3;
+    }
+}

@@ -1,0 +1,116 @@
+/* The texture cache (textures.h). */
+#include "textures.h"
+
+#include "../core/alloc.h"
+#include "../nodes/catalog.h"
+#include "plan.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+void textures_init(Textures *ts) { memset(ts, 0, sizeof *ts); }
+
+void textures_reset(Textures *ts)
+{
+    for (size_t k = 0; k < ts->count; k++)
+        glDeleteTextures(1, &ts->items[k].id);
+    ts->count = 0;
+}
+
+void textures_free(Textures *ts)
+{
+    textures_reset(ts);
+    free(ts->items);
+    ts->items = NULL;
+    ts->cap = 0;
+}
+
+void textures_begin_frame(Textures *ts) { ts->frame++; }
+
+void textures_end_frame(Textures *ts)
+{
+    for (size_t k = 0; k < ts->count;) {
+        GpuTexture *g = &ts->items[k];
+        /* a texture that could not be had stays, so its warning is not
+         * given again; it holds no GL texture */
+        if (g->components && ts->frame - g->last_used >= TEXTURES_IDLE_FRAMES) {
+            glDeleteTextures(1, &g->id);
+            *g = ts->items[--ts->count];
+        } else {
+            k++;
+        }
+    }
+}
+
+/* Uploads the pixels: PixelTextures are small and exact, drawn nearest;
+ * images are mipmapped. */
+static void upload(GpuTexture *g, const Node *t, const TextureImage *img, bool pixel)
+{
+    glGenTextures(1, &g->id);
+    glBindTexture(GL_TEXTURE_2D, g->id);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, img->width, img->height, 0, GL_RGBA, GL_UNSIGNED_BYTE, img->rgba);
+    bool rs = t->values[pixel ? F_PixelTexture_repeatS : F_ImageTexture_repeatS].u.b;
+    bool rt = t->values[pixel ? F_PixelTexture_repeatT : F_ImageTexture_repeatT].u.b;
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, rs ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, rt ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+    if (pixel) {
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    } else {
+        glGenerateMipmap(GL_TEXTURE_2D);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    }
+}
+
+size_t textures_for(Textures *ts, const Node *t, const char *base)
+{
+    bool pixel = t->type->standard == STANDARD_PixelTexture;
+    if (!pixel && t->type->standard != STANDARD_ImageTexture)
+        return NO_INDEX; /* MovieTexture: the media issue */
+    uint64_t key = node_key(t);
+    size_t slot = NO_INDEX;
+    for (size_t k = 0; k < ts->count && slot == NO_INDEX; k++)
+        if (ts->items[k].key == key)
+            slot = k;
+    if (slot != NO_INDEX) {
+        GpuTexture *g = &ts->items[slot];
+        g->last_used = ts->frame;
+        if (g->signature == t->changes)
+            return g->components ? slot : NO_INDEX;
+        /* changed: made again in its slot, so indices stay */
+        glDeleteTextures(1, &g->id);
+    } else {
+        if (!GROW(ts->items, ts->cap, ts->count + 1, 16))
+            return NO_INDEX;
+        slot = ts->count++;
+    }
+    TextureImage img;
+    char why[512] = "";
+    bool ok = pixel ? texture_image_pixels(t, &img) : texture_image_file(t, base, &ts->reader, &img, why, sizeof why);
+    size_t urls = pixel ? 0 : t->values[F_ImageTexture_url].u.mf.count;
+    if (!ok && urls && ts->warnings) {
+        /* once per texture (it is kept as none), at the statement of the
+         * file that holds it: a node copied into a PROTO instance is
+         * told by the instance */
+        const Node *at = t;
+        while (at->owner)
+            at = at->owner;
+        diag_add(ts->warnings, DIAG_WARNING, base ? base : "(world)", at->line, at->col,
+                 "ImageTexture: none of its %zu url%s could be read as an image (%s); drawn untextured", urls,
+                 urls == 1 ? "" : "s", why[0] ? why : "out of memory");
+    }
+    GpuTexture *g = &ts->items[slot];
+    memset(g, 0, sizeof *g);
+    g->key = key;
+    g->signature = t->changes;
+    g->last_used = ts->frame;
+    if (!ok)
+        return NO_INDEX;
+    g->components = img.components;
+    g->translucent = img.translucent;
+    upload(g, t, &img, pixel);
+    texture_image_free(&img);
+    return slot;
+}
