@@ -58,9 +58,13 @@ add_library(vrml_nodes STATIC
   src/nodes/interpolators.c
   src/nodes/matrix.c
   src/nodes/mesh.c
+  src/nodes/mesh_builder.c
+  src/nodes/mesh_creases.c
   src/nodes/mesh_extrusion.c
+  src/nodes/mesh_faces.c
   src/nodes/mesh_faceset.c
   src/nodes/mesh_grid.c
+  src/nodes/mesh_indices.c
   src/nodes/mesh_lines.c
   src/nodes/mesh_primitives.c
   src/nodes/mesh_weld.c

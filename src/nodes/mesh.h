@@ -135,9 +135,11 @@ long indexed_attribute_at(const IndexedAttribute *a, size_t k, size_t f);
 /* A growing mesh: vertices with the attributes chosen at init. */
 typedef struct {
     float *positions, *normals, *colors, *texcoords;
-    uint32_t vertex_count, vertex_cap;
+    uint32_t vertex_count;
+    size_t vertex_cap;
     uint32_t *indices;
-    uint32_t index_count, index_cap;
+    uint32_t index_count;
+    size_t index_cap;
     bool with_normals, with_colors, with_texcoords;
     bool failed;           /* out of memory or over MESH_MAX_VERTICES */
 } MeshBuilder;
@@ -167,11 +169,13 @@ typedef struct {
     float *corner_normal;      /* 3 per corner, when normals are given */
     float *corner_color;       /* 3 per corner, when colours are given */
     float *corner_texcoord;    /* 2 per corner, when texcoords are given */
-    uint32_t corner_count, corner_cap;
+    uint32_t corner_count;
+    size_t corner_cap;
     bool with_normals, with_colors, with_texcoords;
     uint32_t *face_start;      /* face f's first corner; it runs to the next
                                   face's first (the last face: corner_count) */
-    uint32_t face_count, face_cap;
+    uint32_t face_count;
+    size_t face_cap;
     bool failed;
 } FaceList;
 
@@ -191,6 +195,8 @@ void face_list_corner(FaceList *fl, uint32_t p, const float n[3], const float c[
 /* False (and *out empty) when out of memory or over MESH_MAX_VERTICES. */
 bool face_list_to_mesh(FaceList *fl, const FaceOptions *opt, Mesh *out);
 void face_list_free(FaceList *fl);
+/* One past face f's last corner. */
+uint32_t face_list_face_end(const FaceList *fl, uint32_t f);
 
 /* The builders, one per node type (mesh_primitives.c, mesh_faceset.c,
  * mesh_grid.c, mesh_extrusion.c, mesh_lines.c). n is already resolved. */
