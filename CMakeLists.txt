@@ -30,6 +30,9 @@ add_library(vrml_core STATIC
   src/core/lexer.c
   src/core/name_map.c
   src/core/number_scan.c
+  src/core/parse_proto.c
+  src/core/parse_route.c
+  src/core/parse_script.c
   src/core/parse_values.c
   src/core/parser.c
   src/core/proto.c

@@ -1,5 +1,6 @@
 /* Shared between the parser's files (parser.c, parse_values.c,
- * externproto.c); not part of the core API. */
+ * parse_proto.c, parse_route.c, parse_script.c, externproto.c); not part
+ * of the core API. */
 #ifndef VRML_PARSER_INTERNAL_H
 #define VRML_PARSER_INTERNAL_H
 
@@ -38,6 +39,40 @@ void parse_error(Parser *P, int line, int col, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
 void parse_warning(Parser *P, int line, int col, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
+
+/* An "out of memory" error; false. */
+bool oom_at(Parser *P, int line, int col);
+/* The next token is of that kind / an identifier (read into t); else an
+ * "expected WHAT, found ..." error and false. */
+bool expect(Parser *P, TokenKind kind, const char *what);
+bool expect_id(Parser *P, Token *t, const char *what);
+/* "OWNER.FIELD" for messages, malloc'd on the heap (NULL when out of
+ * memory): names may be 4 KB long, and the parser's frames recurse. */
+char *where_name(const char *owner, const char *field);
+
+/* Statements of the file or of a PROTO body (in_body: up to a '}', which
+ * this consumes). */
+bool parse_statements(Parser *P, StatementList *out, bool in_body, const char *what);
+
+/* parse_proto.c: the PROTO of that name in scope, or NULL; the access
+ * keyword w; "TYPE name" after it, added to t (with a value into its
+ * default when with_value: PROTO fields), its index or -1; PROTO and
+ * EXTERNPROTO statements whose keyword kw was read; "IS name" on field
+ * `field` of n, used with access `used`, whose IS was read. */
+ProtoDef *find_proto(const Parser *P, const char *name);
+bool parse_access(const char *w, Access *a);
+int parse_declaration(Parser *P, NodeType *t, Access acc, bool with_value, const char *owner);
+bool parse_proto(Parser *P, StatementList *out, const Token *kw);
+bool parse_externproto(Parser *P, StatementList *out, const Token *kw);
+bool add_is(Parser *P, Node *n, int field, Access used, const Token *is_tok);
+
+/* parse_route.c: "a.eventOut TO b.eventIn" after ROUTE (4.10.2). */
+bool parse_route(Parser *P, Route **out);
+
+/* parse_script.c: a Script node's own type, made from the catalogue's;
+ * a declaration with keyword kw (access acc) in a Script's body. */
+const NodeType *script_type(Parser *P, const NodeType *base, int line, int col);
+bool parse_script_declaration(Parser *P, Node *n, const Token *kw, Access acc);
 
 /* Reads the value of a field of the given type into v (freeing the old
  * value). allowed: NK_ mask for node values; where: "Transform.children"
