@@ -1,8 +1,7 @@
 /* EXTERNPROTO resolution (spec 4.9): the URLs are tried in order; the
- * first that gives a PROTO with a matching interface is used. Here: a
- * "#Name" in the same file, or a local file ("file.wrl#Name", or the
- * file's first PROTO without a fragment, 4.9.3). Fetching other URLs is
- * the resource issue's; until then they are reported as not available. */
+ * first that gives a PROTO with a matching interface is used: a "#Name"
+ * in the same file, or a file the parser's loader finds ("file.wrl#Name",
+ * or the file's first PROTO without a fragment, 4.9.3). */
 #include "parser_internal.h"
 
 #include "resource.h"
@@ -75,9 +74,10 @@ static bool in_chain(const LoadChain *c, const char *path)
     return false;
 }
 
-/* Tries one local file. Returns the PROTO or NULL with a reason. */
-static ProtoDef *load_file(Parser *P, const char *path, const char *fragment, char *why, size_t n)
+/* Tries one loaded file. Returns the PROTO or NULL with a reason. */
+static ProtoDef *load_file(Parser *P, const Resource *res, char *why, size_t n)
 {
+    const char *path = res->url, *fragment = res->fragment;
     if (in_chain(P->chain, path)) {
         snprintf(why, n, "'%s' is already being read (a loop of EXTERNPROTOs)", path);
         return NULL;
@@ -88,7 +88,7 @@ static ProtoDef *load_file(Parser *P, const char *path, const char *fragment, ch
     }
     DiagList sub;
     diag_init(&sub);
-    Scene *s = parse_file_chained(P->reg, path, &sub, P->chain, P->nesting);
+    Scene *s = parse_resource_chained(P->reg, P->loader, res, &sub, P->chain, P->nesting);
     if (!s) {
         const Diag *d = NULL;
         for (size_t k = 0; k < sub.count && !d; k++)
@@ -128,19 +128,15 @@ bool externproto_resolve(Parser *P, ProtoDef *p, int line, int col)
             if (!impl)
                 snprintf(why, sizeof why, "no PROTO %s is declared before it", url + 1);
         } else {
-            char *fragment = NULL;
-            char *path = resource_resolve_local(P->lx.file, url, &fragment);
-            if (!path) {
-                snprintf(why, sizeof why, "'%s' is not a local file (URL fetching is not supported yet)", url);
-            } else {
-                ProtoDef *found = load_file(P, path, fragment, why, sizeof why);
+            Resource res;
+            if (loader_load(P->loader, P->lx.file, url, &res, why, sizeof why)) {
+                ProtoDef *found = load_file(P, &res, why, sizeof why);
                 impl = found && found->external ? found->impl : found; /* an EXTERNPROTO of one */
                 if (found && !impl)
                     snprintf(why, sizeof why, "'%s' holds EXTERNPROTO %s, which has no usable definition itself",
                              url, found->type->name);
+                resource_free(&res);
             }
-            free(path);
-            free(fragment);
         }
         if (impl) {
             char mismatch[300];

@@ -278,7 +278,7 @@ bool parse_statements(Parser *P, StatementList *out, bool in_body, const char *w
     }
 }
 
-static Scene *parse_source(const Registry *reg, const char *name, Source *src,
+static Scene *parse_source(const Registry *reg, const Loader *loader, const char *name, Source *src,
                            DiagList *diags, const LoadChain *parent, int nesting)
 {
     Scene *scene = scene_new(reg, name);
@@ -302,6 +302,7 @@ static Scene *parse_source(const Registry *reg, const char *name, Source *src,
     P.protos = &protos;
     P.chain = &chain;
     P.nesting = nesting;
+    P.loader = loader;
     size_t errors_before = diags->errors;
     bool ok = lex_header(&P.lx) && parse_statements(&P, &scene->statements, false, "file");
     if (diags->errors > errors_before)
@@ -316,36 +317,60 @@ static Scene *parse_source(const Registry *reg, const char *name, Source *src,
     return scene;
 }
 
-Scene *parse_file_chained(const Registry *reg, const char *path,
-                          DiagList *diags, const LoadChain *chain, int nesting)
+Scene *parse_resource_chained(const Registry *reg, const Loader *loader, const Resource *res, DiagList *diags,
+                              const LoadChain *chain, int nesting)
 {
     char err[512];
-    Source *src = source_open_file(path, err, sizeof err);
+    Source *src = source_open_resource(res, err, sizeof err);
     if (!src) {
-        diag_add(diags, DIAG_ERROR, path, 1, 1, "%s", err);
+        diag_add(diags, DIAG_ERROR, res->url, 1, 1, "%s", err);
         return NULL;
     }
-    Scene *s = parse_source(reg, path, src, diags, chain, nesting);
+    Scene *s = parse_source(reg, loader, res->url, src, diags, chain, nesting);
     source_close(src);
     return s;
 }
 
-Scene *vrml_parse_file(const Registry *reg, const char *path, DiagList *diags)
+static const Loader *options_loader(const ParseOptions *opt)
 {
-    return parse_file_chained(reg, path, diags, NULL, 0);
+    return opt && opt->loader ? opt->loader : &loader_local;
 }
 
-Scene *vrml_parse_memory(const Registry *reg, const char *name,
-                         const char *data, size_t size, DiagList *diags)
+Scene *vrml_parse(const Registry *reg, const char *url, const ParseOptions *opt, DiagList *diags)
+{
+    const Loader *loader = options_loader(opt);
+    Resource res;
+    char why[600];
+    if (!loader_load(loader, NULL, url, &res, why, sizeof why)) {
+        diag_add(diags, DIAG_ERROR, url, 1, 1, "%s", why);
+        return NULL;
+    }
+    Scene *s = parse_resource_chained(reg, loader, &res, diags, NULL, 0);
+    resource_free(&res);
+    return s;
+}
+
+Scene *vrml_parse_text(const Registry *reg, const char *name, const char *data, size_t size,
+                       const ParseOptions *opt, DiagList *diags)
 {
     Source *src = source_open_memory(data, size);
     if (!src) {
         diag_add(diags, DIAG_ERROR, name, 1, 1, "out of memory");
         return NULL;
     }
-    Scene *s = parse_source(reg, name, src, diags, NULL, 0);
+    Scene *s = parse_source(reg, options_loader(opt), name, src, diags, NULL, 0);
     source_close(src);
     return s;
+}
+
+Scene *vrml_parse_file(const Registry *reg, const char *path, DiagList *diags)
+{
+    return vrml_parse(reg, path, NULL, diags);
+}
+
+Scene *vrml_parse_memory(const Registry *reg, const char *name, const char *data, size_t size, DiagList *diags)
+{
+    return vrml_parse_text(reg, name, data, size, NULL, diags);
 }
 
 bool vrml_parse_value_text(const char *text, ValueType type, Value *out,

@@ -5,6 +5,7 @@
 #define VRML_PARSER_H
 
 #include "diag.h"
+#include "loader.h"
 #include "scene.h"
 
 /* Bounds for bad input (each is an error with a diagnostic). The parser's
@@ -16,11 +17,23 @@
 #define PARSE_MAX_FILE_DEPTH 16      /* EXTERNPROTO files loading others */
 #define PARSE_MAX_INPUT (1LL << 31)  /* bytes of (decompressed) input */
 
-/* Parses a world. Returns the scene, or NULL when there were errors; the
- * diagnostics (errors and warnings) go to diags either way. */
+/* How a world is read: the loader of every URL it names, the world's own
+ * included (NULL: loader_local, plain paths and file: URLs). */
+typedef struct {
+    const Loader *loader;
+} ParseOptions;
+
+/* Parses the world at url (opt may be NULL). Returns the scene, or NULL
+ * when there were errors; the diagnostics (errors and warnings) go to
+ * diags either way. */
+Scene *vrml_parse(const Registry *reg, const char *url, const ParseOptions *opt, DiagList *diags);
+/* Parses a world held in memory, named name (its URLs are relative to
+ * that name). */
+Scene *vrml_parse_text(const Registry *reg, const char *name, const char *data, size_t size,
+                       const ParseOptions *opt, DiagList *diags);
+/* The same with local files. */
 Scene *vrml_parse_file(const Registry *reg, const char *path, DiagList *diags);
-Scene *vrml_parse_memory(const Registry *reg, const char *name,
-                         const char *data, size_t size, DiagList *diags);
+Scene *vrml_parse_memory(const Registry *reg, const char *name, const char *data, size_t size, DiagList *diags);
 
 /* Parses one field value written as VRML text (used for the catalogue's
  * default values). Node values other than NULL are not accepted. */

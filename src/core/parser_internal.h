@@ -5,6 +5,7 @@
 #define VRML_PARSER_INTERNAL_H
 
 #include "lexer.h"
+#include "loader.h"
 #include "name_map.h"
 #include "parser.h"
 
@@ -33,6 +34,7 @@ typedef struct {
     int template_depth;    /* > 0: nodes are templates, not expanded */
     int nesting;
     const LoadChain *chain;
+    const Loader *loader;  /* every URL the world names (loader.h) */
 } Parser;
 
 void parse_error(Parser *P, int line, int col, const char *fmt, ...)
@@ -85,11 +87,11 @@ bool parse_node_statement(Parser *P, const Token *t, Node **out);
 /* EXTERNPROTO: finds the PROTO its URLs name (4.9); warns when none. */
 bool externproto_resolve(Parser *P, ProtoDef *p, int line, int col);
 
-/* Parses a whole file as part of a load chain (EXTERNPROTO files), its
- * nodes nested `nesting` deep already: PARSE_MAX_NESTING bounds the
+/* Parses a whole loaded file as part of a load chain (EXTERNPROTO files),
+ * its nodes nested `nesting` deep already: PARSE_MAX_NESTING bounds the
  * nesting through every file of the chain, which share one C stack. */
-Scene *parse_file_chained(const Registry *reg, const char *path,
-                          DiagList *diags, const LoadChain *chain, int nesting);
+Scene *parse_resource_chained(const Registry *reg, const Loader *loader, const Resource *res, DiagList *diags,
+                              const LoadChain *chain, int nesting);
 
 /* The describing name of a kind mask ("a children node", ...). */
 const char *node_kind_description(unsigned allowed);

@@ -1,5 +1,6 @@
-/* Sources of world bytes. zlib's gzread reads plain files transparently
- * and decompresses gzip ones, deciding by the magic bytes. */
+/* Sources of world bytes, and the local-file loader. zlib's gzread reads
+ * plain files transparently and decompresses gzip ones, deciding by the
+ * magic bytes. */
 #include "resource.h"
 #include "alloc.h"
 
@@ -119,4 +120,62 @@ char *resource_resolve_local(const char *base, const char *ref, char **fragment)
     memcpy(out + dlen, ref, rlen);
     out[dlen + rlen] = '\0';
     return out;
+}
+
+Source *source_open_resource(const Resource *r, char *err, size_t errn)
+{
+    if (r->path)
+        return source_open_file(r->path, err, errn);
+    Source *s = source_open_memory(r->data, r->size);
+    if (!s)
+        snprintf(err, errn, "out of memory");
+    return s;
+}
+
+void resource_free(Resource *r)
+{
+    free(r->url);
+    free(r->path);
+    free(r->data);
+    free(r->fragment);
+    memset(r, 0, sizeof *r);
+}
+
+static bool load_local(const Loader *l, const char *base, const char *ref, Resource *out, char *why, size_t whyn)
+{
+    (void)l;
+    memset(out, 0, sizeof *out);
+    char *path = resource_resolve_local(base, ref, &out->fragment);
+    if (!path) {
+        snprintf(why, whyn, "'%s' is not a local file (URL fetching is not supported yet)", ref);
+        resource_free(out);
+        return false;
+    }
+    out->path = path;
+    out->url = str_dup(path);
+    if (!out->url) {
+        snprintf(why, whyn, "out of memory");
+        resource_free(out);
+        return false;
+    }
+    return true;
+}
+
+static bool load_none(const Loader *l, const char *base, const char *ref, Resource *out, char *why, size_t whyn)
+{
+    (void)l;
+    (void)base;
+    memset(out, 0, sizeof *out);
+    snprintf(why, whyn, "'%s' is not read: this world is read from memory only", ref);
+    return false;
+}
+
+const Loader loader_local = { load_local, NULL };
+const Loader loader_none = { load_none, NULL };
+
+bool loader_load(const Loader *l, const char *base, const char *ref, Resource *out, char *why, size_t whyn)
+{
+    if (!l)
+        l = &loader_local;
+    return l->load(l, base, ref, out, why, whyn);
 }

@@ -31,15 +31,13 @@ set(VRML_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined
 
 # A tenth of the expansion bound: an exploding PROTO then fails in well
 # under libFuzzer's 10 s timeout, even twice (the round trip) under ASan.
-# --wrap=gzopen: the harness's gzopen fails, so EXTERNPROTO URLs in the
-# input cannot read files (see fuzz_parser.c).
 # fuzzing time, plus loading the seeds and libFuzzer's own shutdown
 math(EXPR VRML_FUZZ_TEST_TIMEOUT "${VRML_FUZZ_SECONDS} + 120")
 foreach(target fuzz_parser fuzz_world)
   add_executable(${target} ${target}.c ${VRML_FUZZ_LIB_SOURCES})
   target_compile_options(${target} PRIVATE ${VRML_FUZZ_FLAGS})
   target_compile_definitions(${target} PRIVATE SCENE_MAX_EXPANDED_NODES=100000)
-  target_link_options(${target} PRIVATE ${VRML_FUZZ_FLAGS} -Wl,--wrap=gzopen)
+  target_link_options(${target} PRIVATE ${VRML_FUZZ_FLAGS})
   target_link_libraries(${target} PRIVATE ZLIB::ZLIB m)
   add_test(NAME ${target}_${VRML_FUZZ_SECONDS}s
     COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh"

@@ -2,7 +2,7 @@
  * canonical writer.
  *
  * For each input:
- *   1. parse it with vrml_parse_memory (bad input must give diagnostics,
+ *   1. parse it with vrml_parse_text (bad input must give diagnostics,
  *      never a crash, a leak, a hang or unbounded memory);
  *   2. when a scene results, print it with vrml_write (text A), parse A
  *      again and print that (text B). The writer promises
@@ -12,11 +12,10 @@
  *      libFuzzer records as a crash.
  * Everything is freed before returning, so LeakSanitizer sees any leak.
  *
- * Hermetic: EXTERNPROTO URLs would make the parser open local files
- * (resource.c calls gzopen), so fuzz input could read /dev/zero, /dev/stdin
- * or the fuzzer's own changing corpus. The harness is linked with
- * -Wl,--wrap=gzopen and every file open fails with ENOENT, as if nothing
- * were there; EXTERNPROTOs resolve only to "#Name" in the same input.
+ * Hermetic: EXTERNPROTO URLs would make the parser open local files, so
+ * fuzz input could read /dev/zero, /dev/stdin or the fuzzer's own changing
+ * corpus. The harness parses with loader_none (loader.h), which refuses
+ * every URL; EXTERNPROTOs resolve only to "#Name" in the same input.
  *
  * Build: see CMakeLists.txt here (clang, -fsanitize=fuzzer,address,undefined).
  * Run:   run_fuzz.sh (the ctest fuzz_parser_60s does that).
@@ -28,25 +27,11 @@
 #include "../../src/core/writer.h"
 #include "../../src/nodes/catalog.h"
 
-#include <errno.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <zlib.h>
-
-/* ---- no file system ------------------------------------------------------ */
-
-gzFile __wrap_gzopen(const char *path, const char *mode);
-
-gzFile __wrap_gzopen(const char *path, const char *mode)
-{
-    (void)path;
-    (void)mode;
-    errno = ENOENT;
-    return NULL;
-}
 
 /* ---- the registry -------------------------------------------------------- */
 
@@ -127,6 +112,8 @@ static void show_difference(const char *a, size_t alen, const char *b, size_t bl
 
 /* ---- the target ---------------------------------------------------------- */
 
+static const ParseOptions hermetic = { &loader_none };
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -135,7 +122,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
     DiagList d1;
     diag_init(&d1);
-    Scene *s1 = vrml_parse_memory(reg, "fuzz.wrl", (const char *)data, size, &d1);
+    Scene *s1 = vrml_parse_text(reg, "fuzz.wrl", (const char *)data, size, &hermetic, &d1);
     /* an error must come with a diagnostic */
     if (!s1 && d1.errors == 0) {
         fputs("fuzz_parser: the parse failed without an error diagnostic\n", stderr);
@@ -152,7 +139,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
     DiagList d2;
     diag_init(&d2);
-    Scene *s2 = vrml_parse_memory(reg, "print1.wrl", a, alen, &d2);
+    Scene *s2 = vrml_parse_text(reg, "print1.wrl", a, alen, &hermetic, &d2);
     if (!s2 || d2.errors) {
         fputs("fuzz_parser: the canonical print of a valid world does not parse:\n", stderr);
         diag_print(&d2, stderr);

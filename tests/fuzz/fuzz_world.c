@@ -10,8 +10,7 @@
  * Bad values must never crash, hang, leak or grow memory without bound;
  * the harness has no expected output.
  *
- * Hermetic as fuzz_parser: gzopen is wrapped to fail, so EXTERNPROTO URLs
- * read nothing. */
+ * Hermetic as fuzz_parser: loader_none refuses every URL. */
 #define _POSIX_C_SOURCE 200809L
 
 #include "../../src/core/parser.h"
@@ -19,21 +18,9 @@
 #include "../../src/nodes/catalog.h"
 #include "../../src/nodes/mesh.h"
 
-#include <errno.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <zlib.h>
-
-gzFile __wrap_gzopen(const char *path, const char *mode);
-
-gzFile __wrap_gzopen(const char *path, const char *mode)
-{
-    (void)path;
-    (void)mode;
-    errno = ENOENT;
-    return NULL;
-}
 
 /* Built once per process and only read after (as in fuzz_parser.c). */
 static const Registry *standard_registry(void)
@@ -66,13 +53,15 @@ static void mesh_every_geometry(const Scene *s)
     }
 }
 
+static const ParseOptions hermetic = { &loader_none };
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     DiagList d;
     diag_init(&d);
-    Scene *s = vrml_parse_memory(standard_registry(), "fuzz.wrl", (const char *)data, size, &d);
+    Scene *s = vrml_parse_text(standard_registry(), "fuzz.wrl", (const char *)data, size, &hermetic, &d);
     diag_free(&d);
     if (!s)
         return 0;
