@@ -104,12 +104,12 @@ static void run(const Registry *reg, const char *name, const char *text, size_t 
     SimClock clock;
     sim_clock_init(&clock, 0);
     World *w = world_new(s, &clock.base);
-    char err[1024];
-    Renderer *r = headless_renderer_new(err, sizeof err);
-    if (!w || !r) {
-        fprintf(stderr, "%s\n", err);
+    Headless h;
+    if (!w || !headless_init(&h, NULL, &d)) {
+        diag_print(&d, stderr);
         exit(1);
     }
+    Renderer *r = h.renderer;
     renderer_set_lighting(r, how);
     renderer_set_peel_layers(r, peel_layers);
     double *ft = malloc(sizeof(double) * (size_t)frames), *st = malloc(sizeof(double) * (size_t)frames);
@@ -124,12 +124,12 @@ static void run(const Registry *reg, const char *name, const char *text, size_t 
         double t0 = seconds();
         Frame f;
         frame_collect(s, NULL, &f);
-        renderer_draw(r, &f, W, H, err, sizeof err);
+        headless_draw(&h, &f, W, H, &d);
         glFinish();
         double t1 = seconds();
         frame_free(&f);
         double t2 = seconds();
-        snapshot_take(r, ctx, &sink, 0, (k + 1) * 0.1, w, s, W, H, 1, rgb, err, sizeof err);
+        snapshot_take(&h, ctx, &sink, 0, (k + 1) * 0.1, w, s, W, H, 1, rgb, &d);
         double t3 = seconds();
         if (k >= 0) {
             ft[k] = t1 - t0;
@@ -145,7 +145,9 @@ static void run(const Registry *reg, const char *name, const char *text, size_t 
     free(ft);
     free(st);
     free(rgb);
-    renderer_free(r);
+    diag_print(&d, stderr);
+    diag_free(&d);
+    headless_free(&h);
     world_free(w);
     scene_free(s);
 }
@@ -165,10 +167,9 @@ int main(int argc, char **argv)
     registry_init(&reg);
     diag_init(&d);
     catalog_register(&reg, &d);
-    char err[512];
-    OffscreenContext *ctx = offscreen_new(W, H, err, sizeof err);
+    OffscreenContext *ctx = offscreen_new(W, H, &d);
     if (!ctx) {
-        fprintf(stderr, "%s\n", err);
+        diag_print(&d, stderr);
         return 1;
     }
     char dir[] = "/tmp/vrml-bench-snap-XXXXXX";

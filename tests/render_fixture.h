@@ -13,20 +13,22 @@
 
 typedef struct {
     OffscreenContext *ctx;
-    Renderer *r;
+    Headless h;
+    Renderer *r;             /* h's */
+    DiagList diags;          /* what the draws reported */
     RenderLighting lighting; /* the group's */
 } Gpu;
 
 static int setup(void **state)
 {
     static Gpu gpu;
-    char err[512];
-    gpu.ctx = offscreen_new(W, H, err, sizeof err);
-    gpu.r = gpu.ctx ? headless_renderer_new(err, sizeof err) : NULL;
-    if (!gpu.r) {
-        fprintf(stderr, "%s\n", err);
+    diag_init(&gpu.diags);
+    gpu.ctx = offscreen_new(W, H, &gpu.diags);
+    if (!gpu.ctx || !headless_init(&gpu.h, NULL, &gpu.diags)) {
+        diag_print(&gpu.diags, stderr);
         return -1;
     }
+    gpu.r = gpu.h.renderer;
     *state = &gpu;
     return 0;
 }
@@ -34,32 +36,33 @@ static int setup(void **state)
 static int teardown(void **state)
 {
     Gpu *g = *state;
-    renderer_free(g->r);
+    headless_free(&g->h);
     offscreen_free(g->ctx);
+    diag_free(&g->diags);
     return 0;
 }
 
-/* Parses a world for a test (test_util.h) and makes the renderer forget
- * the last one (renderer_reset: its caches are keyed by node). */
+/* Parses a world for a test (test_util.h). The renderer needs no reset:
+ * its caches are keyed by node_key. */
 static void parse_scene(Gpu *g, Parsed *p, const char *text)
 {
+    (void)g;
     parsed_text(p, text);
     if (!p->scene)
         diag_print(&p->diags, stderr);
     assert_non_null(p->scene);
-    renderer_reset(g->r);
 }
 
 /* Draws the scene's frame (its first bindables, no World) and waits for
- * it: the RGBA pixels, rows bottom to top. */
+ * it: the RGBA pixels, rows bottom to top. Warnings stay in g->diags. */
 static const unsigned char *draw_scene(Gpu *g, const Scene *scene)
 {
     Frame f;
-    char err[512];
     assert_true(frame_collect(scene, NULL, &f));
-    bool ok = renderer_draw(g->r, &f, W, H, err, sizeof err);
-    if (!ok)
-        fprintf(stderr, "%s\n", err);
+    size_t errors = g->diags.errors;
+    bool ok = headless_draw(&g->h, &f, W, H, &g->diags);
+    if (!ok || g->diags.errors > errors)
+        diag_print(&g->diags, stderr);
     assert_true(ok);
     glFinish();
     frame_free(&f);

@@ -53,11 +53,12 @@ static void test_fields_and_pixels_follow_the_interpolators(void **state)
         { 2, "\"Paint.diffuseColor\":[0,0,1]", "\"Spot.intensity\":0.6", 0, 0, 153 },
         { 3, "\"Paint.diffuseColor\":[1,0,1]", "\"Spot.intensity\":0.8", 204, 0, 204 },
     };
-    char err[512];
-    OffscreenContext *ctx = offscreen_new(W, H, err, sizeof err);
+    DiagList d;
+    diag_init(&d);
+    OffscreenContext *ctx = offscreen_new(W, H, &d);
     assert_non_null(ctx);
-    Renderer *r = headless_renderer_new(err, sizeof err);
-    assert_non_null(r);
+    Headless h;
+    assert_true(headless_init(&h, NULL, &d));
     Parsed p;
     parsed_text(&p, world);
     assert_non_null(p.scene);
@@ -73,7 +74,7 @@ static void test_fields_and_pixels_follow_the_interpolators(void **state)
         world_tick(w);
         Frame f;
         assert_true(frame_collect(p.scene, NULL, &f));
-        assert_true(renderer_draw(r, &f, W, H, err, sizeof err));
+        assert_true(headless_draw(&h, &f, W, H, &d));
         glFinish();
         const unsigned char *px = offscreen_pixels(ctx);
         for (int y = 0; y < H; y++)
@@ -86,7 +87,7 @@ static void test_fields_and_pixels_follow_the_interpolators(void **state)
         size_t len = 0;
         FILE *jsonl = open_memstream(&log, &len);
         SnapshotSink sink = { dir, jsonl, NULL };
-        assert_true(snapshot_write(&sink, k, want[k].t, rgb, W, H, w, p.scene, &f, false, err, sizeof err));
+        assert_true(snapshot_write(&sink, k, want[k].t, rgb, W, H, w, p.scene, &f, false, &d));
         fclose(jsonl);
         if (!strstr(log, want[k].color) || !strstr(log, want[k].intensity))
             fprintf(stderr, "log: %s", log);
@@ -102,7 +103,9 @@ static void test_fields_and_pixels_follow_the_interpolators(void **state)
     rmdir(dir);
     world_free(w);
     parsed_free(&p);
-    renderer_free(r);
+    headless_free(&h);
+    assert_int_equal(d.count, 0);
+    diag_free(&d);
     offscreen_free(ctx);
 }
 

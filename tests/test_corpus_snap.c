@@ -25,8 +25,10 @@ static const char *corpus_dir;
 static void test_every_corpus_world_snaps(void **state)
 {
     (void)state;
-    char err[1024], path[8192 + 4096], line[8192];
-    OffscreenContext *ctx = offscreen_new(W, H, err, sizeof err);
+    char path[8192 + 4096], line[8192];
+    DiagList rd; /* what drawing reported */
+    diag_init(&rd);
+    OffscreenContext *ctx = offscreen_new(W, H, &rd);
     assert_non_null(ctx);
     char dir[] = "/tmp/vrml-corpus-snap-XXXXXX";
     assert_non_null(mkdtemp(dir));
@@ -55,16 +57,19 @@ static void test_every_corpus_world_snaps(void **state)
         SimClock clock;
         sim_clock_init(&clock, 0);
         World *w = world_new(s, &clock.base);
-        Renderer *r = headless_renderer_new(err, sizeof err);
+        diag_free(&rd);
+        Headless h;
+        bool drawing = headless_init(&h, NULL, &rd);
+        Renderer *r = h.renderer;
         char jsonl_path[300];
         snprintf(jsonl_path, sizeof jsonl_path, "%s/snapshots.jsonl", dir);
         FILE *jsonl = fopen(jsonl_path, "w");
-        bool ok = w && r && jsonl;
+        bool ok = w && drawing && jsonl;
         SnapshotSink sink = { dir, jsonl, NULL };
         for (int k = 0; k < 2 && ok; k++) {
             sim_clock_set(&clock, k);
             world_tick(w);
-            ok = snapshot_take(r, ctx, &sink, k, k, w, s, W, H, 1, rgb, err, sizeof err);
+            ok = snapshot_take(&h, ctx, &sink, k, k, w, s, W, H, 1, rgb, &rd);
             char png[300];
             snprintf(png, sizeof png, "%s/%04d.png", dir, k);
             ok = ok && access(png, R_OK) == 0;
@@ -82,7 +87,7 @@ static void test_every_corpus_world_snaps(void **state)
                 ok = frame_collect(s, &bound, &f);
                 renderer_set_lighting(r, k ? RENDER_LIGHTING_DEFERRED : RENDER_LIGHTING_FORWARD);
                 renderer_set_culling(r, k ? RENDER_CULLING_ALL : RENDER_CULLING_OFF);
-                ok = ok && renderer_draw(r, &f, W, H, err, sizeof err);
+                ok = ok && headless_draw(&h, &f, W, H, &rd);
                 glFinish();
                 memcpy(images[k], offscreen_pixels(ctx), sizeof images[k]);
                 frame_free(&f);
@@ -114,17 +119,20 @@ static void test_every_corpus_world_snaps(void **state)
         if (in)
             fclose(in);
         unlink(jsonl_path);
-        if (!ok || lines != 2) {
-            fprintf(stderr, "%s: snapshot failed: %s\n", path, err);
+        if (!ok || lines != 2 || rd.errors) {
+            fprintf(stderr, "%s: snapshot failed:\n", path);
+            diag_print(&rd, stderr);
             failed++;
         }
-        renderer_free(r);
+        if (drawing)
+            headless_free(&h);
         world_free(w);
         scene_free(s);
     }
     fclose(cat);
     rmdir(dir);
     diag_free(&d);
+    diag_free(&rd);
     registry_free(&reg);
     offscreen_free(ctx);
     printf("corpus snap: %d worlds, %d failed, %d differ between forward and deferred + culled, %d show something\n",

@@ -39,7 +39,7 @@ static bool try_build(const char *body, Mesh *m)
     assert_non_null(n);
     if (strcmp(n->type->name, "Shape") == 0)
         n = field_of(n, "geometry")->u.node;
-    bool ok = mesh_build(n, m);
+    bool ok = mesh_build(n, m, NULL, NULL);
     parsed_free(&p);
     return ok;
 }

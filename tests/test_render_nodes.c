@@ -128,13 +128,13 @@ static void test_unreadable_texture_warns(void **state)
                     "    coordIndex [ 0 1 2 3 ] } }\n"
                     "Transform { translation 5 0 0 children Shape { appearance Appearance { texture Tex { } }\n"
                     "  geometry Box { } } }\n");
-    DiagList warnings;
-    diag_init(&warnings);
-    renderer_report_to(g->r, &warnings);
+    DiagList *d = &g->diags;
+    diag_free(d);
     const unsigned char *px = NULL;
     for (int frame = 0; frame < 2; frame++)
         px = draw_scene(g, p.scene) + ((size_t)(H / 2) * W + W / 2) * 4;
-    renderer_report_to(g->r, NULL);
+    DiagList warnings = *d; /* taken: the fixture's list starts again */
+    diag_init(d);
     diag_print(&warnings, stdout);
     assert_int_equal(warnings.count, 2);
     assert_true(warnings.items[0].line == 6 && strstr(warnings.items[0].message, "2 urls") &&
@@ -360,6 +360,43 @@ static void test_image_texture(void **state)
     rmdir(dir);
 }
 
+/* A new scene drawn with the renderer that drew a freed one: its nodes
+ * may sit at the freed nodes' addresses, with the same ids and change
+ * counts, but the caches are keyed by node_key (the scene's serial too),
+ * so nothing of the old scene is drawn: the frame is a fresh renderer's.
+ * The two worlds are alike but for a Box's size and a texel (red, then
+ * blue), so the second's nodes are likely made where the first's were. */
+static void test_new_scene_at_old_addresses(void **state)
+{
+    Gpu *g = *state;
+    static const char *const worlds[2] = {
+        "#VRML V2.0 utf8\nViewpoint { position 0 0 4 }\n"
+        "Shape { appearance Appearance { texture PixelTexture { image 1 1 3 0xFF0000 } }"
+        " geometry Box { size 0.5 0.5 0.5 } }\n",
+        "#VRML V2.0 utf8\nViewpoint { position 0 0 4 }\n"
+        "Shape { appearance Appearance { texture PixelTexture { image 1 1 3 0x0000FF } }"
+        " geometry Box { size 2 2 2 } }\n",
+    };
+    static unsigned char fresh[2][W * H * 4];
+    for (int k = 0; k < 2; k++) {
+        renderer_reset(g->r); /* as a fresh renderer has nothing */
+        Parsed p;
+        parse_scene(g, &p, worlds[k]);
+        memcpy(fresh[k], draw_scene(g, p.scene), sizeof fresh[k]);
+        parsed_free(&p);
+    }
+    /* the second box is blue and reaches past where the first ended */
+    const unsigned char *c = fresh[1] + ((size_t)(H / 2) * W + W / 2 + W / 5) * 4;
+    assert_true(c[2] > 100 && c[0] < 10);
+    assert_memory_not_equal(fresh[0], fresh[1], sizeof fresh[0]);
+    for (int k = 0; k < 8; k++) {
+        Parsed p;
+        parse_scene(g, &p, worlds[k % 2]);
+        assert_memory_equal(draw_scene(g, p.scene), fresh[k % 2], sizeof fresh[0]);
+        parsed_free(&p);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -377,6 +414,7 @@ int main(void)
         cmocka_unit_test(test_background_after_mirrored_shape),
         cmocka_unit_test(test_unreadable_texture_warns),
         cmocka_unit_test(test_texture_changes),
+        cmocka_unit_test(test_new_scene_at_old_addresses),
     };
     return run_both_ways(tests);
 }

@@ -31,6 +31,20 @@ typedef struct {
     size_t nat, cap;
 } Times;
 
+/* Diagnostics printed as they come; a progress line is ended first. */
+typedef struct {
+    bool mid_line;
+} Printer;
+
+static void print_diag(void *user, const Diag *d)
+{
+    Printer *p = user;
+    if (p->mid_line)
+        fputc('\n', stderr);
+    p->mid_line = false;
+    diag_print_one(d, stderr);
+}
+
 static bool add_time(Times *t, double v)
 {
     if (!GROW(t->at, t->cap, t->nat + 1, 16))
@@ -138,14 +152,18 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
     World *w = world_new(scene, &clock.base);
     Timeline tl = { 0 };
     OffscreenContext *ctx = NULL;
-    Renderer *r = NULL;
+    Headless h = { 0 };
+    bool drawing = false;
     FILE *jsonl = NULL;
     unsigned char *rgb = NULL;
     double *ticks = NULL;
     char **fields = NULL;
-    char err[1024];
-    DiagList render_warnings; /* what the renderer could not draw */
-    diag_init(&render_warnings);
+    /* what the runtime could not do as the world says, printed as it
+     * comes (the sink), kept for nothing else */
+    DiagList runtime;
+    diag_init(&runtime);
+    Printer printer = { false };
+    diag_set_sink(&runtime, print_diag, &printer);
     if (!w) {
         fprintf(stderr, "vrml snap: out of memory\n");
         goto cleanup;
@@ -202,11 +220,12 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
         fprintf(stderr, "vrml snap: cannot write '%s': %s\n", jpath, strerror(errno));
         goto cleanup;
     }
-    ctx = offscreen_new(width * ss, height * ss, err, sizeof err);
-    r = ctx ? headless_renderer_new(err, sizeof err) : NULL;
+    ctx = offscreen_new(width * ss, height * ss, &runtime);
+    drawing = ctx && headless_init(&h, NULL, &runtime);
     rgb = malloc((size_t)width * (size_t)height * 3);
-    if (!ctx || !r || !rgb) {
-        fprintf(stderr, "vrml snap: %s\n", ctx && r ? "out of memory" : err);
+    if (!drawing || !rgb) {
+        if (drawing)
+            fprintf(stderr, "vrml snap: out of memory\n");
         goto cleanup;
     }
     /* every time the world must run at: the snapshots and the timeline */
@@ -223,7 +242,6 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
     qsort(ticks, nticks, sizeof *ticks, compare_doubles);
     SnapshotSink sink = { out_dir, jsonl, (const char *const *)fields };
     bool progress = isatty(fileno(stderr)) && snaps.nat > 1;
-    renderer_report_to(r, &render_warnings);
     size_t next = 0;
     for (size_t k = 0; k < nticks; k++) {
         if (k && ticks[k] == ticks[k - 1])
@@ -231,22 +249,14 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
         sim_clock_set(&clock, ticks[k]);
         world_tick(w);
         while (next < snaps.nat && snaps.at[next] == ticks[k]) {
-            bool taken = snapshot_take(r, ctx, &sink, (int)next, ticks[k], w, scene, width, height, ss, rgb, err,
-                                       sizeof err);
-            if (render_warnings.count) {
-                if (progress && next)
-                    fputc('\n', stderr);
-                diag_print(&render_warnings, stderr);
-                diag_free(&render_warnings);
-                diag_init(&render_warnings);
-            }
-            if (!taken) {
-                fprintf(stderr, "vrml snap: %s\n", err);
+            if (!snapshot_take(&h, ctx, &sink, (int)next, ticks[k], w, scene, width, height, ss, rgb, &runtime))
                 goto cleanup;
-            }
+            diag_free(&runtime); /* printed by the sink */
             next++;
-            if (progress)
+            if (progress) {
                 fprintf(stderr, "\rsnapshot %zu of %zu", next, snaps.nat);
+                printer.mid_line = true;
+            }
         }
     }
     if (progress)
@@ -260,8 +270,9 @@ cleanup:
     free(ticks);
     free(rgb);
     free(fields);
-    renderer_free(r);
-    diag_free(&render_warnings);
+    if (drawing)
+        headless_free(&h);
+    diag_free(&runtime);
     offscreen_free(ctx);
     timeline_free(&tl);
     world_free(w);

@@ -1,5 +1,7 @@
 /* The scene: creation and destruction of what it owns. */
 #include "scene.h"
+
+#include <stdarg.h>
 #include "alloc.h"
 
 #include <stdlib.h>
@@ -211,4 +213,15 @@ void node_take_value(Node *n, int field, Value *v)
     n->values[field] = *v;
     value_init(v, v->type);
     n->changes++;
+}
+
+void scene_diag(DiagList *d, DiagSeverity sev, const char *file, const Node *n, const char *fmt, ...)
+{
+    const Node *at = n;
+    while (at->owner)
+        at = at->owner;
+    va_list ap;
+    va_start(ap, fmt);
+    diag_addv(d, sev, file, at->line, at->col, fmt, ap);
+    va_end(ap);
 }

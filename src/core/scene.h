@@ -9,6 +9,7 @@
 #ifndef VRML_SCENE_H
 #define VRML_SCENE_H
 
+#include "diag.h"
 #include "registry.h"
 
 #include <stdbool.h>
@@ -123,6 +124,11 @@ void statements_free(StatementList *l);
  * serial and its id. Caches keyed by it (the renderer's) never take a
  * node for another one that sits where a freed one was. */
 static inline uint64_t node_key(const Node *n) { return (uint64_t)n->serial << 32 | n->id; }
+
+/* A diagnostic about node n, at its statement: for a node copied into a
+ * PROTO instance, the instance's statement (in the file that holds it). */
+void scene_diag(DiagList *d, DiagSeverity sev, const char *file, const Node *n, const char *fmt, ...)
+    __attribute__((format(printf, 5, 6)));
 
 /* The one way a field's value changes after parsing (events, behaviours):
  * the node takes a copy of v (or, for node_take_value, v itself, which is

@@ -12,18 +12,23 @@
 
 /* ---- Dispatch ---- */
 
-bool mesh_build(const Node *geometry, Mesh *out)
+bool mesh_build(const Node *geometry, Mesh *out, DiagList *diags, const char *file)
 {
     memset(out, 0, sizeof *out);
     const Node *n = mesh_resolve(geometry);
-    MeshBuildFn build = n ? node_traits(n->type->standard)->mesh : NULL;
-    if (!build)
-        return false;
-    if (build(n, out)) {
+    if (!n)
+        return false; /* an EXTERNPROTO without a body: warned of when read */
+    MeshBuildFn build = node_traits(n->type->standard)->mesh;
+    if (build && build(n, out)) {
         mesh_weld(out);
         return true;
     }
     mesh_free(out);
+    if (diags)
+        scene_diag(diags, DIAG_WARNING, file, geometry,
+                   build ? "%s: its mesh would have more than %u vertices, or memory ran out; not drawn"
+                         : "%s is not drawn: the runtime does not implement it yet",
+                   n->type->name, (unsigned)MESH_MAX_VERTICES);
     return false;
 }
 

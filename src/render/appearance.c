@@ -6,14 +6,14 @@
 
 #include <math.h>
 
-bool appearance_blends(Textures *ts, const DrawItem *d, const MeshFacts *m, const char *base, size_t *texture)
+bool appearance_blends(Textures *ts, const DrawItem *d, const MeshFacts *m, size_t *texture)
 {
     *texture = NO_INDEX;
     if (!d->appearance)
         return false;
     const Node *mat = node_typed_in_field(d->appearance, WF_material, STANDARD_Material);
     const Node *tex = node_in_field(d->appearance, WF_texture);
-    *texture = tex ? textures_for(ts, tex, base) : NO_INDEX;
+    *texture = tex ? textures_for(ts, tex) : NO_INDEX;
     const GpuTexture *gt = *texture != NO_INDEX ? &ts->items[*texture] : NULL;
     if (gt && m->primitive == MESH_TRIANGLES && (gt->components == 2 || gt->components == 4))
         return gt->translucent;

@@ -17,7 +17,7 @@
  * below 1 once stored in 8 bits: a transparency under 0.5 / 255 is
  * opaque, and so is a texture whose alpha is 255 everywhere. Lines and
  * points are not textured (6.24, 6.36). */
-bool appearance_blends(Textures *ts, const DrawItem *d, const MeshFacts *m, const char *base, size_t *texture);
+bool appearance_blends(Textures *ts, const DrawItem *d, const MeshFacts *m, size_t *texture);
 /* The variant a shape is drawn with (shaders.h), in a frame with fog of
  * that kind; *texture becomes NO_INDEX for lines and points. */
 unsigned appearance_key(FogKind fog, const DrawItem *d, const MeshFacts *m, size_t *texture);

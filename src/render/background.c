@@ -32,6 +32,16 @@ static int capped(const Value *v)
     return (int)(v->u.mf.count < BACKGROUND_MAX_COLORS ? v->u.mf.count : BACKGROUND_MAX_COLORS);
 }
 
+bool background_colours_cut(const Node *bg)
+{
+    static const int fields[4] = { F_Background_skyColor, F_Background_groundColor, F_Background_skyAngle,
+                                   F_Background_groundAngle };
+    for (int k = 0; k < 4; k++)
+        if (bg->values[fields[k]].u.mf.count > BACKGROUND_MAX_COLORS)
+            return true;
+    return false;
+}
+
 void background_draw(Background *b, const Frame *f, const Mat4 *projection)
 {
     const Node *bg = f->background;

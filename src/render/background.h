@@ -21,5 +21,8 @@ void background_free(Background *b);
 /* Draws f's Background (none: nothing) with the frame's projection;
  * leaves the depth test on, blending and face culling off. */
 void background_draw(Background *b, const Frame *f, const Mat4 *projection);
+/* Whether Background bg has colours or angles past BACKGROUND_MAX_COLORS
+ * (not drawn). */
+bool background_colours_cut(const Node *bg);
 
 #endif

@@ -3,13 +3,16 @@
 #ifndef VRML_CONTEXT_H
 #define VRML_CONTEXT_H
 
+#include "../core/diag.h"
+
 #include <stdbool.h>
 #include <stddef.h>
 
 typedef struct OffscreenContext OffscreenContext;
 
-/* Creates the context, makes it current and loads the GL functions. */
-OffscreenContext *offscreen_new(int width, int height, char *err, size_t errn);
+/* Creates the context, makes it current and loads the GL functions; NULL
+ * with an error in diags. */
+OffscreenContext *offscreen_new(int width, int height, DiagList *diags);
 void offscreen_free(OffscreenContext *c);
 /* After glFinish: the RGBA pixels, rows bottom to top (GL's order). */
 const unsigned char *offscreen_pixels(const OffscreenContext *c);

@@ -15,11 +15,11 @@ struct OffscreenContext {
 
 static GLADapiproc load(const char *name) { return (GLADapiproc)OSMesaGetProcAddress(name); }
 
-OffscreenContext *offscreen_new(int width, int height, char *err, size_t errn)
+OffscreenContext *offscreen_new(int width, int height, DiagList *diags)
 {
     OffscreenContext *c = calloc(1, sizeof *c);
     if (!c) {
-        snprintf(err, errn, "out of memory");
+        diag_add(diags, DIAG_ERROR, "(OSMesa)", 0, 0, "out of memory");
         return NULL;
     }
     const int attribs[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
@@ -30,12 +30,12 @@ OffscreenContext *offscreen_new(int width, int height, char *err, size_t errn)
     c->width = width;
     c->height = height;
     if (!c->ctx || !c->pixels) {
-        snprintf(err, errn, "cannot create an OSMesa GL 3.3 core context");
+        diag_add(diags, DIAG_ERROR, "(OSMesa)", 0, 0, "cannot create an OSMesa GL 3.3 core context");
         offscreen_free(c);
         return NULL;
     }
     if (!OSMesaMakeCurrent(c->ctx, c->pixels, GL_UNSIGNED_BYTE, width, height) || !gladLoadGL(load)) {
-        snprintf(err, errn, "cannot make the OSMesa context current or load GL");
+        diag_add(diags, DIAG_ERROR, "(OSMesa)", 0, 0, "cannot make the OSMesa context current or load GL");
         offscreen_free(c);
         return NULL;
     }

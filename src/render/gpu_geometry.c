@@ -14,6 +14,8 @@ static void drop_culled(Culled *c)
 
 static void drop_mesh(GpuMesh *m)
 {
+    if (m->failed)
+        return; /* nothing on the GPU */
     glDeleteVertexArrays(1, &m->vao);
     glDeleteBuffers(5, m->buffers);
     drop_culled(&m->culled);
@@ -125,7 +127,7 @@ bool gpu_geometry_end_frame(GpuGeometry *g)
     /* meshes of geometry no longer drawn are dropped */
     bool moved = false;
     for (size_t k = 0; k < g->nmeshes;) {
-        if (!g->meshes[k].used) {
+        if (!g->meshes[k].used && !g->meshes[k].failed) {
             drop_mesh(&g->meshes[k]);
             g->meshes[k] = g->meshes[--g->nmeshes];
             moved = true;
@@ -193,7 +195,7 @@ static void upload(GpuMesh *slot, const Mesh *m)
     }
 }
 
-size_t gpu_mesh_for(GpuGeometry *g, const Node *n)
+size_t gpu_mesh_for(GpuGeometry *g, const Node *n, DiagList *diags, const char *file)
 {
     uint64_t key = node_key(n);
     uint32_t sig = geometry_signature(n);
@@ -205,11 +207,10 @@ size_t gpu_mesh_for(GpuGeometry *g, const Node *n)
     }
     if (slot != NO_INDEX && g->meshes[slot].facts.signature == sig) {
         g->meshes[slot].used = true;
-        return slot;
+        return g->meshes[slot].failed ? NO_INDEX : slot;
     }
     Mesh m;
-    if (!mesh_build(n, &m))
-        return NO_INDEX;
+    bool built = mesh_build(n, &m, diags, file);
     if (slot == NO_INDEX) {
         if (!GROW(g->meshes, g->meshes_cap, g->nmeshes + 1, 64)) {
             mesh_free(&m);
@@ -236,6 +237,9 @@ size_t gpu_mesh_for(GpuGeometry *g, const Node *n)
     s->key = key;
     s->facts.signature = sig;
     s->used = true;
+    s->failed = !built;
+    if (!built)
+        return NO_INDEX;
     upload(s, &m);
     mesh_free(&m);
     return slot;

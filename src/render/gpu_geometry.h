@@ -4,7 +4,7 @@
  * ones the culled index buffers of the last few views (cull.h). Meshes
  * are keyed by node_key, so a node of a new scene is never taken for one
  * of a freed scene; meshes and batches no frame drew are dropped when the
- * frame ends. */
+ * frame ends (but for meshes that could not be built). */
 #ifndef VRML_GPU_GEOMETRY_H
 #define VRML_GPU_GEOMETRY_H
 
@@ -34,6 +34,8 @@ typedef struct {
     MeshFacts facts;     /* first: a Draw points at it */
     uint64_t key;        /* node_key of the geometry node */
     bool used;           /* drawn this frame (others are dropped) */
+    bool failed;         /* it could not be built: warned of, kept so that
+                            it is not tried (and warned of) every frame */
     GLuint vao, buffers[5];
     bool has_normals;
     Culled culled;
@@ -70,9 +72,10 @@ void gpu_geometry_begin_frame(GpuGeometry *g);
 bool gpu_geometry_end_frame(GpuGeometry *g);
 
 /* The slot of geometry node n's mesh, made when missing or out of date;
- * NO_INDEX when it cannot be built. Slots stay valid for the frame;
- * pointers into g->meshes only until the next mesh is made. */
-size_t gpu_mesh_for(GpuGeometry *g, const Node *n);
+ * NO_INDEX when it cannot be built (warned of in diags once, at n's
+ * statement in file). Slots stay valid for the frame; pointers into
+ * g->meshes only until the next mesh is made. */
+size_t gpu_mesh_for(GpuGeometry *g, const Node *n, DiagList *diags, const char *file);
 
 /* The slot of the batch of draws[0 .. n), made again only when a part
  * changed; NO_INDEX when out of memory. */

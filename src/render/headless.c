@@ -1,7 +1,9 @@
-/* The headless library's renderer (headless.h). */
+/* The headless library's renderer and image step (headless.h). */
 #include "headless.h"
 
 #include "image_io.h"
+
+#include <string.h>
 
 static bool read_image(void *user, const char *path, unsigned char **pixels, int *w, int *h, int *channels,
                        char *why, size_t whyn)
@@ -10,12 +12,28 @@ static bool read_image(void *user, const char *path, unsigned char **pixels, int
     return image_read_u8(path, pixels, w, h, channels, why, whyn);
 }
 
-const ImageReader headless_image_reader = { read_image, NULL };
+static const ImageReader image_files = { read_image, NULL };
 
-Renderer *headless_renderer_new(char *err, size_t errn)
+bool headless_init(Headless *h, const Loader *loader, DiagList *diags)
 {
-    Renderer *r = renderer_new(err, errn);
-    if (r)
-        renderer_set_image_reader(r, &headless_image_reader);
-    return r;
+    memset(h, 0, sizeof *h);
+    h->renderer = renderer_new(diags);
+    if (!h->renderer)
+        return false;
+    texture_images_init(&h->images, loader, &image_files);
+    renderer_set_images(h->renderer, &h->images);
+    return true;
+}
+
+void headless_free(Headless *h)
+{
+    renderer_free(h->renderer);
+    texture_images_free(&h->images);
+    memset(h, 0, sizeof *h);
+}
+
+bool headless_draw(Headless *h, const Frame *f, int width, int height, DiagList *diags)
+{
+    texture_images_update(&h->images, f, diags);
+    return renderer_draw(h->renderer, f, width, height, diags);
 }

@@ -16,20 +16,24 @@ const LightList *light_list_of(LightLists *ll, unsigned frame, const Frame *f, c
             return l;
     }
     LightList *l = &ll->lists[ll->next++ % LIGHT_LISTS];
-    Light found[SHADER_MAX_LIGHTS];
+    Light found[SHADER_MAX_LIGHTS + 1]; /* the last: one that did not fit */
     int n = 0;
+    size_t left_out = 0;
     if (camera_headlight_on(f))
         headlight_params(f, &found[n++]);
-    for (size_t j = 0; j < d->scope_count && n < SHADER_MAX_LIGHTS; j++) {
-        light_params(&f->lights[f->scope_ids[d->scope_first + j]], &found[n]);
-        n += found[n].on;
+    for (size_t j = 0; j < d->scope_count + f->nlights; j++) {
+        const LightItem *li = j < d->scope_count ? &f->lights[f->scope_ids[d->scope_first + j]]
+                                                 : &f->lights[j - d->scope_count];
+        if (j >= d->scope_count && is_directional(li))
+            continue; /* the scoped ones came first */
+        light_params(li, &found[n]);
+        if (found[n].on && n < SHADER_MAX_LIGHTS)
+            n++;
+        else if (found[n].on)
+            left_out++;
     }
-    for (size_t j = 0; j < f->nlights && n < SHADER_MAX_LIGHTS; j++) {
-        if (is_directional(&f->lights[j]))
-            continue;
-        light_params(&f->lights[j], &found[n]);
-        n += found[n].on;
-    }
+    if (left_out > ll->dropped)
+        ll->dropped = left_out;
     int k = 0;
     for (int kind = LIGHT_DIRECTIONAL; kind <= LIGHT_SPOT; kind++) {
         l->count[kind] = 0;

@@ -29,6 +29,8 @@ typedef struct {
     LightList lists[LIGHT_LISTS];
     unsigned next;
     uint64_t serial;
+    size_t dropped;        /* the most lights a list of this frame left out
+                              (past SHADER_MAX_LIGHTS); the renderer clears it */
 } LightLists;
 
 /* The list of shape d of frame f (frame: the frame's number). */

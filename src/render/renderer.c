@@ -5,6 +5,7 @@
  * camera, framebuffers and depth peeling (peel.h). */
 #include "renderer.h"
 
+#include "../core/alloc.h"
 #include "../nodes/catalog.h"
 #include "appearance.h"
 #include "background.h"
@@ -41,13 +42,29 @@ struct Renderer {
     RenderStats stats;       /* of the last frame */
     unsigned frame;
     Fog fog;                 /* this frame's */
+    uint64_t *warned;        /* node keys warned of, for "once each" */
+    size_t nwarned, warned_cap;
+    bool warned_lights;      /* more lights than the shaders take */
 };
 
-Renderer *renderer_new(char *err, size_t errn)
+/* Whether this is the first warning about the node with key k. */
+static bool first_warning(Renderer *r, uint64_t k)
 {
+    for (size_t j = 0; j < r->nwarned; j++)
+        if (r->warned[j] == k)
+            return false;
+    if (GROW(r->warned, r->warned_cap, r->nwarned + 1, 8))
+        r->warned[r->nwarned++] = k;
+    return true;
+}
+
+Renderer *renderer_new(DiagList *diags)
+{
+    char err[1024] = "out of memory";
+    size_t errn = sizeof err;
     Renderer *r = calloc(1, sizeof *r);
     if (!r) {
-        snprintf(err, errn, "out of memory");
+        diag_add(diags, DIAG_ERROR, "(renderer)", 0, 0, "%s", err);
         return NULL;
     }
     programs_init(&r->programs);
@@ -66,6 +83,7 @@ Renderer *renderer_new(char *err, size_t errn)
             glDeleteProgram(lit);
             snprintf(err, errn, "out of memory");
         }
+        diag_add(diags, DIAG_ERROR, "(renderer)", 0, 0, "%s", err);
         renderer_free(r);
         return NULL;
     }
@@ -95,6 +113,7 @@ void renderer_free(Renderer *r)
     background_free(&r->background);
     if (r->empty_vao)
         glDeleteVertexArrays(1, &r->empty_vao);
+    free(r->warned);
     free(r);
 }
 
@@ -333,17 +352,13 @@ static bool draw_transparent(Renderer *r, const Frame *f, const Draw *draws, con
 void renderer_set_peel_layers(Renderer *r, int n) { r->peel_layers = n < 0 ? 0 : n; }
 void renderer_set_lighting(Renderer *r, RenderLighting how) { r->lighting = how; }
 void renderer_set_culling(Renderer *r, RenderCulling how) { r->culling = how; }
-void renderer_report_to(Renderer *r, DiagList *warnings) { r->textures.warnings = warnings; }
-void renderer_set_image_reader(Renderer *r, const ImageReader *reader)
-{
-    r->textures.reader = reader ? *reader : (ImageReader){ NULL, NULL };
-}
+void renderer_set_images(Renderer *r, const TextureImages *images) { r->textures.images = images; }
 void renderer_keep_programs(Renderer *r, size_t n) { programs_keep(&r->programs, n); }
 RenderStats renderer_stats(const Renderer *r) { return r->stats; }
 
 /* The frame's draws: a mesh for each shape that has one, whether it
  * blends, and its texture; in plan order. n: how many. */
-static Draw *plan_draws(Renderer *r, const Frame *f, size_t *n)
+static Draw *plan_draws(Renderer *r, const Frame *f, size_t *n, DiagList *diags)
 {
     Draw *draws = calloc(f->count ? f->count : 1, sizeof *draws);
     size_t *slots = malloc((f->count ? f->count : 1) * sizeof *slots);
@@ -356,7 +371,7 @@ static Draw *plan_draws(Renderer *r, const Frame *f, size_t *n)
      * until every mesh is there */
     *n = 0;
     for (size_t k = 0; k < f->count; k++) {
-        size_t s = gpu_mesh_for(&r->geometry, f->items[k].geometry);
+        size_t s = gpu_mesh_for(&r->geometry, f->items[k].geometry, diags, f->base_url);
         if (s != NO_INDEX && r->geometry.meshes[s].facts.index_count > 0) {
             slots[*n] = s;
             draws[(*n)++] = (Draw){ &f->items[k], NULL, 0.0, 0, false, NO_INDEX };
@@ -395,16 +410,37 @@ static size_t plan_drawables(Renderer *r, const Frame *f, const Draw *draws, siz
     return nd;
 }
 
-bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err, size_t errn)
+/* What the frame drew as the world does not say: each once. */
+static void frame_warnings(Renderer *r, const Frame *f, DiagList *diags)
 {
+    const char *file = f->base_url ? f->base_url : "(world)";
+    if (r->light_lists.dropped && !r->warned_lights) {
+        r->warned_lights = true;
+        diag_add(diags, DIAG_WARNING, file, 0, 0,
+                 "%zu light%s more than the %d the shaders take shine on a shape; the last ones in the file do "
+                 "not light it",
+                 r->light_lists.dropped, r->light_lists.dropped == 1 ? "" : "s", SHADER_MAX_LIGHTS);
+    }
+    const Node *bg = f->background;
+    if (bg && background_colours_cut(bg) && first_warning(r, node_key(bg)))
+        scene_diag(diags, DIAG_WARNING, file, bg, "Background: more than %d sky or ground colours or angles; "
+                   "the ones past %d are not drawn", BACKGROUND_MAX_COLORS, BACKGROUND_MAX_COLORS);
+}
+
+bool renderer_draw(Renderer *r, const Frame *f, int width, int height, DiagList *diags)
+{
+    char err[1024] = "out of memory";
+    size_t errn = sizeof err;
+    const char *file = f->base_url ? f->base_url : "(world)";
     gpu_geometry_begin_frame(&r->geometry);
     textures_begin_frame(&r->textures);
+    r->light_lists.dropped = 0;
     size_t n = 0;
-    Draw *draws = plan_draws(r, f, &n);
+    Draw *draws = plan_draws(r, f, &n, diags);
     Drawable *drs = draws ? malloc((n ? n : 1) * sizeof *drs) : NULL;
     if (!drs) {
         free(draws);
-        snprintf(err, errn, "out of memory");
+        diag_add(diags, DIAG_ERROR, file, 0, 0, "out of memory");
         return false;
     }
     Camera cam;
@@ -414,8 +450,7 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
     if (!(r->fog.visibility_range > 0.0))
         r->fog.kind = FOG_NONE; /* Table 4.8: no fog */
     for (size_t k = 0; k < n; k++)
-        draws[k].transparent = appearance_blends(&r->textures, draws[k].item, draws[k].mesh, f->base_url,
-                                                 &draws[k].texture);
+        draws[k].transparent = appearance_blends(&r->textures, draws[k].item, draws[k].mesh, &draws[k].texture);
     plan_order(f, draws, n);
     size_t deferrable;
     size_t nd = plan_drawables(r, f, draws, n, drs, &deferrable);
@@ -482,16 +517,17 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err
     glDepthMask(GL_TRUE);
     free(draws);
     textures_end_frame(&r->textures);
+    frame_warnings(r, f, diags);
     if (!gpu_geometry_end_frame(&r->geometry) && ok) {
         snprintf(err, errn, "out of memory");
-        return false;
+        ok = false;
     }
-    if (!ok)
-        return false;
-    GLenum e = glGetError();
+    GLenum e = ok ? glGetError() : GL_NO_ERROR;
     if (e != GL_NO_ERROR) {
         snprintf(err, errn, "GL error 0x%x", (unsigned)e);
-        return false;
+        ok = false;
     }
-    return true;
+    if (!ok)
+        diag_add(diags, DIAG_ERROR, file, 0, 0, "the frame could not be drawn: %s", err);
+    return ok;
 }

@@ -14,8 +14,9 @@
 
 typedef struct Renderer Renderer;
 
-/* A GL context must be current. */
-Renderer *renderer_new(char *err, size_t errn);
+/* A GL context must be current. NULL with an error in diags when GL
+ * cannot compile the shaders or memory runs out. */
+Renderer *renderer_new(DiagList *diags);
 void renderer_free(Renderer *r);
 /* Forgets every mesh, batch and texture, to free their memory at once.
  * The caches are keyed by node_key, so a new scene need not call it: no
@@ -38,15 +39,10 @@ typedef enum { RENDER_CULLING_AUTO, RENDER_CULLING_OFF, RENDER_CULLING_ALL } Ren
 #define RENDER_CULLING_MIN_TRIANGLES 4096
 void renderer_set_culling(Renderer *r, RenderCulling how);
 
-/* Where the renderer reports what it cannot draw as the world says (an
- * ImageTexture none of whose URLs reads): each once, as a warning; NULL
- * (the default) keeps none. Set it before the first frame: what was
- * tried without it is not reported later. */
-void renderer_report_to(Renderer *r, DiagList *warnings);
-
-/* How ImageTexture files are read (texture_images.h); none by default,
- * and then every ImageTexture is drawn untextured, with its warning. */
-void renderer_set_image_reader(Renderer *r, const ImageReader *reader);
+/* The pixels of the frames' textures, made before each frame is drawn by
+ * the image step (texture_images.h), which the host owns; NULL (the
+ * default): every texture is drawn as none. */
+void renderer_set_images(Renderer *r, const TextureImages *images);
 
 /* Shader programs are linked per variant and per number of lights of
  * each kind, when first needed, and kept; past n of them (at most and by
@@ -73,7 +69,12 @@ typedef struct {
 RenderStats renderer_stats(const Renderer *r);
 
 /* Draws the frame, width x height, through the renderer's own
- * framebuffer into framebuffer 0 (the context's), which it leaves bound. */
-bool renderer_draw(Renderer *r, const Frame *f, int width, int height, char *err, size_t errn);
+ * framebuffer into framebuffer 0 (the context's), which it leaves bound.
+ * What it cannot draw as the world says goes to diags as a warning, once
+ * each, at the node's statement in f->base_url: a geometry node it cannot
+ * mesh (or does not implement: Text), more lights on at a shape than the
+ * shaders take (SHADER_MAX_LIGHTS), Background colours past 16. False
+ * with an error (out of memory, a GL error) when the frame failed. */
+bool renderer_draw(Renderer *r, const Frame *f, int width, int height, DiagList *diags);
 
 #endif

@@ -91,13 +91,15 @@ static bool wanted(const char *const *fields, const char *label, const char *nam
 
 bool snapshot_write(const SnapshotSink *sink, int index, double t, const unsigned char *rgb,
                     int width, int height, World *w, const Scene *s, const Frame *f,
-                    bool headlight, char *err, size_t errn)
+                    bool headlight, DiagList *diags)
 {
-    char name[32], path[4096];
+    char name[32], path[4096], err[1024];
     snprintf(name, sizeof name, "%04d.png", index);
     snprintf(path, sizeof path, "%s/%s", sink->dir, name);
-    if (!image_write_png_rgb8(path, rgb, width, height, err, errn))
+    if (!image_write_png_rgb8(path, rgb, width, height, err, sizeof err)) {
+        diag_add(diags, DIAG_ERROR, path, 0, 0, "%s", err);
         return false;
+    }
     char digest[65];
     sha256_hex(rgb, (size_t)width * (size_t)height * 3, digest);
     FILE *out = sink->jsonl;
@@ -141,7 +143,7 @@ bool snapshot_write(const SnapshotSink *sink, int index, double t, const unsigne
     }
     fputs("}}\n", out);
     if (ferror(out)) {
-        snprintf(err, errn, "cannot write snapshots.jsonl");
+        diag_add(diags, DIAG_ERROR, sink->dir, 0, 0, "cannot write snapshots.jsonl");
         return false;
     }
     return true;
@@ -166,23 +168,23 @@ static void to_rgb(const unsigned char *rgba, int w, int h, int ss, unsigned cha
             }
 }
 
-bool snapshot_take(Renderer *r, OffscreenContext *ctx, const SnapshotSink *sink, int index,
+bool snapshot_take(Headless *h, OffscreenContext *ctx, const SnapshotSink *sink, int index,
                    double t, World *w, const Scene *s, int width, int height, int ss,
-                   unsigned char *rgb, char *err, size_t errn)
+                   unsigned char *rgb, DiagList *diags)
 {
     Frame f;
     Bound bound = { world_bound(w, BIND_VIEWPOINT), world_bound(w, BIND_NAVIGATION),
                     world_bound(w, BIND_BACKGROUND), world_bound(w, BIND_FOG) };
     if (!frame_collect(s, &bound, &f)) {
         frame_free(&f);
-        snprintf(err, errn, "out of memory");
+        diag_add(diags, DIAG_ERROR, s->url, 0, 0, "out of memory");
         return false;
     }
-    bool ok = renderer_draw(r, &f, width * ss, height * ss, err, errn);
+    bool ok = headless_draw(h, &f, width * ss, height * ss, diags);
     if (ok) {
         glFinish();
         to_rgb(offscreen_pixels(ctx), width, height, ss, rgb);
-        ok = snapshot_write(sink, index, t, rgb, width, height, w, s, &f, camera_headlight_on(&f), err, errn);
+        ok = snapshot_write(sink, index, t, rgb, width, height, w, s, &f, camera_headlight_on(&f), diags);
     }
     frame_free(&f);
     return ok;

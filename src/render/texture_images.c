@@ -1,10 +1,9 @@
 /* Texture pixels without GL (texture_images.h). */
 #include "texture_images.h"
 
-#include "../core/resource.h"
+#include "../core/alloc.h"
 #include "../nodes/catalog.h"
 
-#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,11 +19,10 @@ static bool translucent(const TextureImage *t)
     return false;
 }
 
-/* Rows already bottom to top, each pixel an int with the high byte first
- * (5.5). */
-bool texture_image_pixels(const Node *t, TextureImage *out)
+/* 6.33: rows already bottom to top, each pixel an int with the high byte
+ * first (5.5). False when the image is empty or memory runs out. */
+static bool pixel_texture(const Node *t, TextureImage *out)
 {
-    memset(out, 0, sizeof *out);
     const Image *img = &t->values[F_PixelTexture_image].u.img;
     if (img->width <= 0 || img->height <= 0 || img->components < 1)
         return false;
@@ -50,65 +48,157 @@ bool texture_image_pixels(const Node *t, TextureImage *out)
     out->width = img->width;
     out->height = img->height;
     out->components = c;
-    out->translucent = translucent(out);
     return true;
 }
 
-/* Image files list rows top to bottom: they are turned over. */
-bool texture_image_file(const Node *t, const char *base, const ImageReader *reader, TextureImage *out, char *why,
-                        size_t whyn)
+/* One decoded file: turned over (files list rows top to bottom). */
+static bool from_file(const unsigned char *px, int w, int h, int c, TextureImage *out)
 {
-    memset(out, 0, sizeof *out);
+    out->rgba = malloc((size_t)w * (size_t)h * 4);
+    if (!out->rgba)
+        return false;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            const unsigned char *i = px + ((size_t)(h - 1 - y) * (size_t)w + (size_t)x) * (size_t)c;
+            unsigned char *o = out->rgba + ((size_t)y * (size_t)w + (size_t)x) * 4;
+            o[0] = i[0];
+            o[1] = c >= 3 ? i[1] : i[0];
+            o[2] = c >= 3 ? i[2] : i[0];
+            o[3] = c == 2 ? i[1] : c == 4 ? i[3] : 255;
+        }
+    out->width = w;
+    out->height = h;
+    out->components = c;
+    return true;
+}
+
+/* 6.22: the first of its URLs that reads as an image (4.5.2), relative to
+ * base (4.5.3: inside a PROTO too, the file that instantiates it).
+ * Without one, why the first URL failed goes to why. */
+static bool image_texture(const TextureImages *ti, const Node *t, const char *base, TextureImage *out, char *why,
+                          size_t whyn)
+{
     const Value *urls = &t->values[F_ImageTexture_url];
     for (size_t k = 0; k < urls->u.mf.count; k++) {
         const char *url = ((char **)urls->u.mf.data)[k];
-        char *fragment = NULL;
-        char *path = resource_resolve_local(base, url, &fragment);
-        free(fragment);
-        if (!path) {
+        char reason[512] = "no image reader";
+        Resource res;
+        if (!loader_load(ti->loader, base, url, &res, reason, sizeof reason)) {
             if (k == 0)
-                snprintf(why, whyn, "\"%s\" is not a local file", url);
+                snprintf(why, whyn, "%s", reason);
             continue;
         }
         unsigned char *px = NULL;
         int w = 0, h = 0, c = 0;
-        char err[256] = "no image reader";
-        bool ok = reader && reader->read && reader->read(reader->user, path, &px, &w, &h, &c, err, sizeof err);
-        free(path);
+        bool ok = res.path && ti->reader.read && ti->reader.read(ti->reader.user, res.path, &px, &w, &h, &c,
+                                                                 reason, sizeof reason);
+        if (!res.path)
+            snprintf(reason, sizeof reason, "\"%s\": images held in memory are not read yet", url);
+        resource_free(&res);
         if (!ok || w <= 0 || h <= 0 || c < 1 || c > 4) {
             if (k == 0 && ok)
                 snprintf(why, whyn, "\"%s\": not a 1 to 4 channel image", url);
             else if (k == 0)
-                snprintf(why, whyn, "%s", err); /* it names the file */
+                snprintf(why, whyn, "%s", reason); /* it names the file */
             free(px);
             continue;
         }
-        out->rgba = malloc((size_t)w * (size_t)h * 4);
-        if (!out->rgba) {
-            free(px);
-            return false;
-        }
-        for (int y = 0; y < h; y++)
-            for (int x = 0; x < w; x++) {
-                const unsigned char *i = px + ((size_t)(h - 1 - y) * (size_t)w + (size_t)x) * (size_t)c;
-                unsigned char *o = out->rgba + ((size_t)y * (size_t)w + (size_t)x) * 4;
-                o[0] = i[0];
-                o[1] = c >= 3 ? i[1] : i[0];
-                o[2] = c >= 3 ? i[2] : i[0];
-                o[3] = c == 2 ? i[1] : c == 4 ? i[3] : 255;
-            }
+        ok = from_file(px, w, h, c, out);
         free(px);
-        out->width = w;
-        out->height = h;
-        out->components = c;
-        out->translucent = translucent(out);
-        return true;
+        return ok;
     }
     return false;
 }
 
-void texture_image_free(TextureImage *t)
+void texture_images_init(TextureImages *ti, const Loader *loader, const ImageReader *reader)
 {
-    free(t->rgba);
-    memset(t, 0, sizeof *t);
+    memset(ti, 0, sizeof *ti);
+    ti->loader = loader;
+    if (reader)
+        ti->reader = *reader;
+}
+
+void texture_images_free(TextureImages *ti)
+{
+    for (size_t k = 0; k < ti->count; k++)
+        free(ti->items[k].image.rgba);
+    free(ti->items);
+    memset(ti, 0, sizeof *ti);
+}
+
+static TextureEntry *find(const TextureImages *ti, uint64_t key)
+{
+    for (size_t k = 0; k < ti->count; k++)
+        if (ti->items[k].key == key)
+            return &ti->items[k];
+    return NULL;
+}
+
+/* The texture node t of a shape, up to date. */
+static void update_one(TextureImages *ti, const Node *t, const char *base, DiagList *diags)
+{
+    bool pixel = t->type->standard == STANDARD_PixelTexture;
+    if (!pixel && t->type->standard != STANDARD_ImageTexture)
+        return; /* MovieTexture: the media issue */
+    TextureEntry *e = find(ti, node_key(t));
+    if (e && e->signature == t->changes) {
+        e->last_used = ti->frame;
+        return;
+    }
+    if (!e) {
+        if (!GROW(ti->items, ti->cap, ti->count + 1, 16))
+            return;
+        e = &ti->items[ti->count++];
+        memset(e, 0, sizeof *e);
+    }
+    free(e->image.rgba);
+    memset(e, 0, sizeof *e);
+    e->key = node_key(t);
+    e->signature = t->changes;
+    e->last_used = ti->frame;
+    char why[600] = "";
+    e->ok = pixel ? pixel_texture(t, &e->image) : image_texture(ti, t, base, &e->image, why, sizeof why);
+    if (e->ok)
+        e->image.translucent = translucent(&e->image);
+    size_t urls = pixel ? 0 : t->values[F_ImageTexture_url].u.mf.count;
+    if (!e->ok && urls && diags) {
+        /* at the statement of the file that holds it: a node copied into
+         * a PROTO instance is told by the instance */
+        const Node *at = t;
+        while (at->owner)
+            at = at->owner;
+        diag_add(diags, DIAG_WARNING, base ? base : "(world)", at->line, at->col,
+                 "ImageTexture: none of its %zu url%s could be read as an image (%s); drawn untextured", urls,
+                 urls == 1 ? "" : "s", why[0] ? why : "out of memory");
+    }
+}
+
+void texture_images_update(TextureImages *ti, const Frame *f, DiagList *diags)
+{
+    ti->frame++;
+    for (size_t k = 0; k < f->count; k++) {
+        const Node *app = f->items[k].appearance;
+        const Node *t = app ? node_in_field(app, WF_texture) : NULL;
+        if (t)
+            update_one(ti, t, f->base_url, diags);
+    }
+    for (size_t k = 0; k < ti->count;) {
+        TextureEntry *e = &ti->items[k];
+        /* one that could not be had stays (tiny), so it is warned of once */
+        if (e->ok && ti->frame - e->last_used >= TEXTURE_IMAGES_IDLE_FRAMES) {
+            free(e->image.rgba);
+            *e = ti->items[--ti->count];
+        } else {
+            k++;
+        }
+    }
+}
+
+const TextureImage *texture_images_get(const TextureImages *ti, const Node *t, uint32_t *signature)
+{
+    const TextureEntry *e = find(ti, node_key(t));
+    if (!e || !e->ok)
+        return NULL;
+    *signature = e->signature;
+    return &e->image;
 }

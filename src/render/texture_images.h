@@ -1,15 +1,26 @@
-/* The pixels of a texture node, made without GL before they are uploaded
- * (textures.h): a PixelTexture's SFImage (6.33) or an ImageTexture's file
- * (6.22), as RGBA rows bottom to top (GL's t = 0 first). Image files are
- * read by a reader the host gives (the headless library gives one over
- * OpenImageIO), so GL drawing does not link an image library. */
+/* The pixels of the texture nodes a frame draws, made without GL before
+ * the frame is drawn: a PixelTexture's SFImage (6.33) or an ImageTexture's
+ * file (6.22), found by the world's loader (loader.h) and decoded by an
+ * image reader the host gives (the headless library's reads through
+ * OpenImageIO), so that GL drawing does no file work and links no image
+ * library. Pixels are RGBA rows bottom to top (GL's t = 0 first).
+ *
+ * Kept by node_key and made again when the node changes; a texture none
+ * of whose URLs reads is kept as none and warned of once, at its
+ * statement. Pixels no frame asked for in TEXTURE_IMAGES_IDLE_FRAMES
+ * frames are dropped. */
 #ifndef VRML_TEXTURE_IMAGES_H
 #define VRML_TEXTURE_IMAGES_H
 
-#include "../core/scene.h"
+#include "../core/diag.h"
+#include "../core/loader.h"
+#include "../nodes/scene_walk.h"
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
+
+#define TEXTURE_IMAGES_IDLE_FRAMES 32
 
 typedef struct {
     unsigned char *rgba;  /* width * height * 4, owned */
@@ -18,8 +29,8 @@ typedef struct {
     bool translucent;     /* some alpha below 255 */
 } TextureImage;
 
-/* Reads an image file as 1 to 4 8-bit channels, rows top to bottom
- * (image_io.h's image_read_u8 does); false with why. */
+/* Reads the image file at path as 1 to 4 8-bit channels, rows top to
+ * bottom (*pixels malloc'd); false with why. */
 typedef bool (*ImageReadFn)(void *user, const char *path, unsigned char **pixels, int *w, int *h, int *channels,
                             char *why, size_t whyn);
 typedef struct {
@@ -27,14 +38,31 @@ typedef struct {
     void *user;
 } ImageReader;
 
-/* 6.33 PixelTexture: false when the image is empty or memory runs out. */
-bool texture_image_pixels(const Node *t, TextureImage *out);
-/* 6.22 ImageTexture: the first of its URLs that reads as an image, local
- * files relative to base (4.5.3: inside a PROTO too, the file that
- * instantiates it). Without one, why the first URL failed goes to why;
- * without a reader, none reads. */
-bool texture_image_file(const Node *t, const char *base, const ImageReader *reader, TextureImage *out, char *why,
-                        size_t whyn);
-void texture_image_free(TextureImage *t);
+typedef struct {
+    uint64_t key;         /* node_key of the texture node */
+    uint32_t signature;   /* its change count when made */
+    unsigned last_used;
+    bool ok;              /* false: none of its URLs reads */
+    TextureImage image;
+} TextureEntry;
+
+typedef struct {
+    TextureEntry *items;
+    size_t count, cap;
+    unsigned frame;
+    const Loader *loader; /* NULL: loader_local */
+    ImageReader reader;   /* NULL read: no ImageTexture reads */
+} TextureImages;
+
+void texture_images_init(TextureImages *ti, const Loader *loader, const ImageReader *reader);
+void texture_images_free(TextureImages *ti);
+
+/* Makes the pixels of every PixelTexture and ImageTexture f draws that
+ * are missing or out of date (warnings to diags, at f->base_url), and
+ * drops those idle too long. */
+void texture_images_update(TextureImages *ti, const Frame *f, DiagList *diags);
+/* The pixels of texture node t as the last update made them, or NULL
+ * (not made, or none could be had); *signature: t's change count then. */
+const TextureImage *texture_images_get(const TextureImages *ti, const Node *t, uint32_t *signature);
 
 #endif

@@ -31,9 +31,7 @@ void textures_end_frame(Textures *ts)
 {
     for (size_t k = 0; k < ts->count;) {
         GpuTexture *g = &ts->items[k];
-        /* a texture that could not be had stays, so its warning is not
-         * given again; it holds no GL texture */
-        if (g->components && ts->frame - g->last_used >= TEXTURES_IDLE_FRAMES) {
+        if (ts->frame - g->last_used >= TEXTURES_IDLE_FRAMES) {
             glDeleteTextures(1, &g->id);
             *g = ts->items[--ts->count];
         } else {
@@ -64,11 +62,15 @@ static void upload(GpuTexture *g, const Node *t, const TextureImage *img, bool p
     }
 }
 
-size_t textures_for(Textures *ts, const Node *t, const char *base)
+size_t textures_for(Textures *ts, const Node *t)
 {
     bool pixel = t->type->standard == STANDARD_PixelTexture;
     if (!pixel && t->type->standard != STANDARD_ImageTexture)
         return NO_INDEX; /* MovieTexture: the media issue */
+    uint32_t signature = 0;
+    const TextureImage *img = ts->images ? texture_images_get(ts->images, t, &signature) : NULL;
+    if (!img)
+        return NO_INDEX;
     uint64_t key = node_key(t);
     size_t slot = NO_INDEX;
     for (size_t k = 0; k < ts->count && slot == NO_INDEX; k++)
@@ -77,8 +79,8 @@ size_t textures_for(Textures *ts, const Node *t, const char *base)
     if (slot != NO_INDEX) {
         GpuTexture *g = &ts->items[slot];
         g->last_used = ts->frame;
-        if (g->signature == t->changes)
-            return g->components ? slot : NO_INDEX;
+        if (g->signature == signature)
+            return slot;
         /* changed: made again in its slot, so indices stay */
         glDeleteTextures(1, &g->id);
     } else {
@@ -86,31 +88,13 @@ size_t textures_for(Textures *ts, const Node *t, const char *base)
             return NO_INDEX;
         slot = ts->count++;
     }
-    TextureImage img;
-    char why[512] = "";
-    bool ok = pixel ? texture_image_pixels(t, &img) : texture_image_file(t, base, &ts->reader, &img, why, sizeof why);
-    size_t urls = pixel ? 0 : t->values[F_ImageTexture_url].u.mf.count;
-    if (!ok && urls && ts->warnings) {
-        /* once per texture (it is kept as none), at the statement of the
-         * file that holds it: a node copied into a PROTO instance is
-         * told by the instance */
-        const Node *at = t;
-        while (at->owner)
-            at = at->owner;
-        diag_add(ts->warnings, DIAG_WARNING, base ? base : "(world)", at->line, at->col,
-                 "ImageTexture: none of its %zu url%s could be read as an image (%s); drawn untextured", urls,
-                 urls == 1 ? "" : "s", why[0] ? why : "out of memory");
-    }
     GpuTexture *g = &ts->items[slot];
     memset(g, 0, sizeof *g);
     g->key = key;
-    g->signature = t->changes;
+    g->signature = signature;
     g->last_used = ts->frame;
-    if (!ok)
-        return NO_INDEX;
-    g->components = img.components;
-    g->translucent = img.translucent;
-    upload(g, t, &img, pixel);
-    texture_image_free(&img);
+    g->components = img->components;
+    g->translucent = img->translucent;
+    upload(g, t, img, pixel);
     return slot;
 }

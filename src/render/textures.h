@@ -1,12 +1,11 @@
 /* Textures on the GPU, one for each PixelTexture or ImageTexture node
- * drawn, keyed by node_key and made again when the node changes. One
- * that cannot be had is kept as "none", so it is not read again every
- * frame and its warning is given once. A texture no frame used for
- * TEXTURES_IDLE_FRAMES frames is dropped. */
+ * drawn, uploaded from the pixels the image step made before the draw
+ * (texture_images.h), keyed by node_key and made again when the node
+ * changes. A texture no frame used for TEXTURES_IDLE_FRAMES frames is
+ * dropped. */
 #ifndef VRML_TEXTURES_H
 #define VRML_TEXTURES_H
 
-#include "../core/diag.h"
 #include "gl.h"
 #include "texture_images.h"
 
@@ -21,7 +20,7 @@ typedef struct {
     uint32_t signature;   /* its change count when made */
     unsigned last_used;   /* the frame that last drew with it */
     GLuint id;
-    int components;       /* 0: none */
+    int components;       /* 1 to 4 */
     bool translucent;     /* some alpha below 255 */
 } GpuTexture;
 
@@ -29,8 +28,7 @@ typedef struct {
     GpuTexture *items;
     size_t count, cap;
     unsigned frame;
-    ImageReader reader;   /* for ImageTexture files; none by default */
-    DiagList *warnings;   /* NULL: none kept */
+    const TextureImages *images; /* the pixels; NULL: none */
 } Textures;
 
 void textures_init(Textures *ts);
@@ -42,9 +40,8 @@ void textures_begin_frame(Textures *ts);
 void textures_end_frame(Textures *ts);
 
 /* The index of texture node t's texture, NO_INDEX (plan.h) for other
- * types (MovieTexture) and for one that cannot be had; base is the
- * world's file, for relative URLs and warnings. Indices stay valid for
- * the frame. */
-size_t textures_for(Textures *ts, const Node *t, const char *base);
+ * types (MovieTexture) and for one whose pixels the image step did not
+ * make. Indices stay valid for the frame. */
+size_t textures_for(Textures *ts, const Node *t);
 
 #endif

@@ -48,7 +48,7 @@ static void mesh_every_geometry(const Scene *s)
         if (n->is_template || !(node_kinds(n) & NK_GEOMETRY))
             continue;
         Mesh m;
-        if (mesh_build(n, &m))
+        if (mesh_build(n, &m, NULL, NULL))
             mesh_free(&m);
     }
 }
