@@ -83,7 +83,8 @@ void scene_free(Scene *s)
     if (!s)
         return;
     for (size_t k = 0; k < s->node_count; k++)
-        node_free(s->nodes[k]);
+        if (s->nodes[k]) /* NULL: released */
+            node_free(s->nodes[k]);
     for (size_t k = 0; k < s->proto_count; k++) {
         ProtoDef *p = s->protos[k];
         value_free(&p->urls);
@@ -224,4 +225,89 @@ void scene_diag(DiagList *d, DiagSeverity sev, const char *file, const Node *n, 
     va_start(ap, fmt);
     diag_addv(d, sev, file, at->line, at->col, fmt, ap);
     va_end(ap);
+}
+
+/* Room for n more in each of into's arrays, so that the move cannot fail
+ * half way. */
+static bool reserve(void ***items, size_t count, size_t *cap, size_t n)
+{
+    return grow_to(items, cap, count + n, sizeof **items, 16);
+}
+
+static void move_all(void ***to, size_t *count, void **from, size_t n)
+{
+    if (n == 0)
+        return;
+    memcpy(*to + *count, from, n * sizeof *from);
+    *count += n;
+}
+
+bool scene_absorb(Scene *into, Scene *from, Value *roots)
+{
+    value_init(roots, VT_MFNode);
+    size_t nroots = 0;
+    for (size_t k = 0; k < from->statements.count; k++)
+        nroots += from->statements.items[k].kind == ST_NODE;
+    Node **r = malloc((nroots ? nroots : 1) * sizeof *r);
+    if (!r || !reserve((void ***)&into->nodes, into->node_count, &into->node_cap, from->node_count) ||
+        !reserve((void ***)&into->routes, into->route_count, &into->route_cap, from->route_count) ||
+        !reserve((void ***)&into->types, into->type_count, &into->type_cap, from->type_count) ||
+        !reserve((void ***)&into->protos, into->proto_count, &into->proto_cap, from->proto_count) ||
+        !reserve((void ***)&into->externals, into->external_count, &into->external_cap, from->external_count)) {
+        free(r);
+        scene_free(from);
+        return false;
+    }
+    for (size_t k = 0; k < from->node_count; k++) {
+        Node *n = from->nodes[k];
+        if (n) {
+            n->id = (uint32_t)into->node_count;
+            n->serial = into->serial;
+        }
+        into->nodes[into->node_count++] = n;
+    }
+    move_all((void ***)&into->routes, &into->route_count, (void **)from->routes, from->route_count);
+    move_all((void ***)&into->types, &into->type_count, (void **)from->types, from->type_count);
+    move_all((void ***)&into->protos, &into->proto_count, (void **)from->protos, from->proto_count);
+    move_all((void ***)&into->externals, &into->external_count, (void **)from->externals, from->external_count);
+    into->expanded_nodes += from->expanded_nodes;
+    nroots = 0;
+    for (size_t k = 0; k < from->statements.count; k++)
+        if (from->statements.items[k].kind == ST_NODE)
+            r[nroots++] = from->statements.items[k].u.node;
+    roots->u.mf.data = r;
+    roots->u.mf.count = nroots;
+    /* what is left of from: its arrays and statement list */
+    from->node_count = from->route_count = from->type_count = from->proto_count = from->external_count = 0;
+    scene_free(from);
+    return true;
+}
+
+size_t route_list_drop(Route **routes, size_t n, const bool *gone)
+{
+    size_t kept = 0;
+    for (size_t k = 0; k < n; k++) {
+        if (gone[routes[k]->from->id] || gone[routes[k]->to->id])
+            free(routes[k]);
+        else
+            routes[kept++] = routes[k];
+    }
+    return kept;
+}
+
+void scene_release(Scene *s, Node *const *nodes, size_t n)
+{
+    bool *gone = calloc(s->node_count + 1, sizeof *gone);
+    if (!gone)
+        return; /* kept: a leak until the scene is freed, never a dangling node */
+    for (size_t k = 0; k < n; k++)
+        if (nodes[k] && nodes[k]->id < s->node_count && s->nodes[nodes[k]->id] == nodes[k])
+            gone[nodes[k]->id] = true;
+    s->route_count = route_list_drop(s->routes, s->route_count, gone);
+    for (size_t k = 0; k < s->node_count; k++)
+        if (gone[k]) {
+            node_free(s->nodes[k]);
+            s->nodes[k] = NULL;
+        }
+    free(gone);
 }

@@ -109,6 +109,22 @@ typedef struct Scene {
 Scene *scene_new(const Registry *registry, const char *url);
 void scene_free(Scene *s);
 
+/* A scene that grows and shrinks while it runs (issue: Inline, Script):
+ * scene_absorb moves every node, route, type, PROTO and external scene of
+ * `from` (a file or string parsed on its own) into `into`, renumbered
+ * after into's (ids and serials), and frees `from`; its top-level nodes,
+ * in order, go to *roots (MFNode). False when out of memory: into is as it
+ * was, from freed. A World then adopts them (world_adopt). */
+bool scene_absorb(Scene *into, Scene *from, Value *roots);
+/* Frees nodes nothing will use again (a replaced Inline's, a Script's at
+ * shutdown) and the scene's routes from or to them; their ids are never
+ * reused: nodes[id] becomes NULL, so every loop over nodes skips NULL.
+ * A World must let them go first (world_release). */
+void scene_release(Scene *s, Node *const *nodes, size_t n);
+/* Frees the routes of a list that start or end at a node marked in gone
+ * (indexed by node id) and closes the gap; the count kept. */
+size_t route_list_drop(Route **routes, size_t n, const bool *gone);
+
 /* A node of type t with the type's default values (shared node pointers
  * for node defaults). NULL when out of memory. */
 Node *scene_new_node(Scene *s, const NodeType *t);

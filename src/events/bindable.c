@@ -70,3 +70,19 @@ Node *world_bound(const World *w, BindKind kind)
     const BindStack *s = &w->bind[kind];
     return s->count ? s->nodes[s->count - 1] : NULL;
 }
+
+void bindable_forget(World *w, Node *n)
+{
+    BindKind kind = bind_kind_of(n);
+    if (kind == BIND_KINDS)
+        return;
+    BindStack *s = &w->bind[kind];
+    int at = stack_index(s, n);
+    if (at < 0)
+        return;
+    bool was_top = (size_t)at + 1 == s->count;
+    memmove(&s->nodes[at], &s->nodes[at + 1], (s->count - (size_t)at - 1) * sizeof *s->nodes);
+    s->count--;
+    if (was_top && s->count)
+        send_bound(w, s->nodes[s->count - 1], true);
+}

@@ -83,9 +83,13 @@ void world_emit(World *w, Node *n, int field, const Value *v)
     if (!f || f->out_epoch == w->epoch)
         return; /* 4.10.4: one event per eventOut per timestamp */
     f->out_epoch = w->epoch;
-    for (uint32_t k = 0; k < f->nroutes; k++) {
+    for (size_t k = 0; k < f->nroutes; k++) {
         const Route *r = f->routes[k];
-        enqueue(w, r->to, r->to_field, r, v);
+        if (!enqueue(w, r->to, r->to_field, r, v)) {
+            char what[600];
+            snprintf(what, sizeof what, "out of memory: an event to %s was lost", world_label(w, r->to));
+            world_warn(w, what);
+        }
     }
     /* an inner eventOut IS'd to the interface leaves the instance now; an
      * interface exposedField keeps it as its value */
@@ -120,7 +124,7 @@ static void run_cascade(World *w)
         Delivery d = w->queue[w->qhead];
         w->qhead = (w->qhead + 1) % w->qcap;
         w->qcount--;
-        FieldRt *f = world_field_rt(w, d.to, d.field);
+        FieldRt *f = d.to ? world_field_rt(w, d.to, d.field) : NULL; /* NULL: released */
         if (f && f->in_epoch != w->epoch) {
             f->in_epoch = w->epoch; /* 4.10.4: one event per eventIn */
             w->delivered++;
@@ -169,8 +173,8 @@ void world_tick(World *w)
         bool done[BIND_KINDS] = { false };
         for (size_t k = 0; k < w->scene->node_count; k++) {
             Node *n = w->scene->nodes[k];
-            BindKind kind = bind_kind_of(n);
-            if (!n->is_template && kind != BIND_KINDS && !done[kind]) {
+            BindKind kind = n ? bind_kind_of(n) : BIND_KINDS;
+            if (kind != BIND_KINDS && !n->is_template && !done[kind]) {
                 done[kind] = true;
                 world_bind(w, n, true);
             }

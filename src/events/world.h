@@ -46,9 +46,26 @@ typedef struct NodeBehaviour {
     void (*bound)(World *w, Node *n, bool bound);
 } NodeBehaviour;
 
-/* Takes the scene and clock (not owned; both outlive the world). */
+/* Takes the scene and clock (not owned; both outlive the world). NULL
+ * when out of memory. */
 World *world_new(Scene *scene, const Clock *clock);
 void world_free(World *w);
+
+/* Where the world reports what it could not do (an event lost for want of
+ * memory, nodes it could not take in): warnings; NULL (the default)
+ * keeps none. */
+void world_report_to(World *w, DiagList *diags);
+
+/* A world that grows and shrinks while it runs (Inline, Script):
+ * world_adopt takes in every node and route the scene gained since the
+ * world started or last adopted (scene_absorb, scene_new_node,
+ * scene_new_route): their labels (the label map updates), PROTO links,
+ * ticks and behaviours. world_release lets nodes go for good: their
+ * behaviour state, binding (the stack goes on without them), ticks,
+ * routes from and to them, queued events and labels, then frees them
+ * (scene_release). False / a warning when out of memory. */
+bool world_adopt(World *w);
+void world_release(World *w, Node *const *nodes, size_t n);
 
 /* Trace of delivered events, one line each (NULL: no trace). */
 void world_set_trace(World *w, FILE *out);

@@ -57,7 +57,10 @@ struct World {
     NodeRt *rt;              /* by node id */
     size_t nrt;
     Node **timed;            /* time-dependent nodes, creation order */
-    size_t ntimed;
+    size_t ntimed, timed_cap;
+    size_t adopted_nodes;    /* the scene's nodes and routes the world */
+    size_t adopted_routes;   /* has taken in (world_adopt) */
+    DiagList *diags;         /* world_report_to; NULL: none */
     Route **own_routes;      /* routes added while running */
     size_t nown, own_cap;
     Delivery *queue;         /* ring buffer */
@@ -79,6 +82,11 @@ struct World {
 };
 
 NodeRt *world_rt(World *w, const Node *n);
+/* A warning (world_report_to); what: the message. */
+void world_warn(World *w, const char *what);
+/* Takes a node out of its binding stack without a word to it; the new
+ * top of the stack, if it changed, is bound (bindable.c). */
+void bindable_forget(World *w, Node *n);
 FieldRt *world_field_rt(World *w, const Node *n, int field);
 
 /* The event name of a route end: x_changed / set_x for exposedFields. */

@@ -124,7 +124,7 @@ bool snapshot_write(const SnapshotSink *sink, int index, double t, const unsigne
     first = true;
     for (size_t k = 0; k < s->node_count; k++) {
         const Node *n = s->nodes[k];
-        if (n->is_template || !n->name)
+        if (!n || n->is_template || !n->name)
             continue;
         const char *label = world_label(w, n);
         for (int j = 0; j < n->type->field_count; j++) {

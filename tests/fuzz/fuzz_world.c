@@ -45,7 +45,7 @@ static void mesh_every_geometry(const Scene *s)
 {
     for (size_t k = 0; k < s->node_count; k++) {
         const Node *n = s->nodes[k];
-        if (n->is_template || !(node_kinds(n) & NK_GEOMETRY))
+        if (!n || n->is_template || !(node_kinds(n) & NK_GEOMETRY))
             continue;
         Mesh m;
         if (mesh_build(n, &m, NULL, NULL))
