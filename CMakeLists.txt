@@ -72,6 +72,7 @@ add_library(vrml_nodes STATIC
   src/nodes/mesh_primitives.c
   src/nodes/mesh_weld.c
   src/nodes/node_traits.c
+  src/nodes/unimplemented.c
   src/nodes/scene_walk.c
   src/nodes/time_sensor.c
   src/nodes/triangulate.c)

@@ -5,6 +5,7 @@
 #include "../core/parser.h"
 #include "../core/writer.h"
 #include "../nodes/catalog.h"
+#include "../nodes/unimplemented.h"
 #include "commands.h"
 
 #include <errno.h>
@@ -71,6 +72,10 @@ int main(int argc, char **argv)
         return rc;
     }
     Scene *scene = vrml_parse_file(&reg, argv[2], &diags);
+    if (scene && strcmp(argv[1], "check") == 0) {
+        Unimplemented missing = { 0 };
+        unimplemented_warn(&missing, scene, 0, MISSING_ANY, &diags);
+    }
     diag_print(&diags, stderr);
     int rc = scene ? 0 : 1;
     if (scene && strcmp(argv[1], "print") == 0 && !vrml_write(scene, stdout)) {

@@ -15,6 +15,7 @@
 #include "../events/timeline.h"
 #include "../events/world.h"
 #include "../nodes/catalog.h"
+#include "../nodes/unimplemented.h"
 #include "../render/context.h"
 #include "../render/headless.h"
 #include "../render/snapshot.h"
@@ -143,6 +144,9 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
     DiagList diags;
     diag_init(&diags);
     Scene *scene = vrml_parse_file(reg, path, &diags);
+    Unimplemented missing = { 0 };
+    if (scene) /* a snapshot shows what is drawn and the events sent */
+        unimplemented_warn(&missing, scene, 0, MISSING_DRAW | MISSING_EVENTS, &diags);
     diag_print(&diags, stderr);
     diag_free(&diags);
     if (!scene)

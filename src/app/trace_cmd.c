@@ -9,6 +9,7 @@
 #include "../core/parser.h"
 #include "../events/timeline.h"
 #include "../events/world.h"
+#include "../nodes/unimplemented.h"
 
 #include <errno.h>
 #include <math.h>
@@ -57,6 +58,9 @@ int cmd_trace(const Registry *reg, int argc, char **argv)
     DiagList diags;
     diag_init(&diags);
     Scene *scene = vrml_parse_file(reg, path, &diags);
+    Unimplemented missing = { 0 };
+    if (scene) /* a trace shows the events sent */
+        unimplemented_warn(&missing, scene, 0, MISSING_EVENTS, &diags);
     diag_print(&diags, stderr);
     diag_free(&diags);
     if (!scene)

@@ -19,16 +19,17 @@ bool mesh_build(const Node *geometry, Mesh *out, DiagList *diags, const char *fi
     if (!n)
         return false; /* an EXTERNPROTO without a body: warned of when read */
     MeshBuildFn build = node_traits(n->type->standard)->mesh;
-    if (build && build(n, out)) {
+    if (!build)
+        return false; /* Text: warned of when the world is read (unimplemented.h) */
+    if (build(n, out)) {
         mesh_weld(out);
         return true;
     }
     mesh_free(out);
     if (diags)
         scene_diag(diags, DIAG_WARNING, file, geometry,
-                   build ? "%s: its mesh would have more than %u vertices, or memory ran out; not drawn"
-                         : "%s is not drawn: the runtime does not implement it yet",
-                   n->type->name, (unsigned)MESH_MAX_VERTICES);
+                   "%s: its mesh would have more than %u vertices, or memory ran out; not drawn", n->type->name,
+                   (unsigned)MESH_MAX_VERTICES);
     return false;
 }
 

@@ -66,10 +66,11 @@ typedef struct {
 
 /* Builds the mesh of a geometry node (Box, Cone, Cylinder, Sphere,
  * IndexedFaceSet, ElevationGrid, Extrusion, IndexedLineSet, PointSet; a
- * PROTO instance stands for its first body node, 4.8.2). Returns false,
- * *out empty and a warning in diags (when not NULL) at the node's
- * statement in file, for other types (Text: a later issue), out of
- * memory, or a mesh over MESH_MAX_VERTICES. A node that describes nothing
+ * PROTO instance stands for its first body node, 4.8.2). Returns false
+ * and *out empty for other types (Text: the media issue; warned of when
+ * the world is read, unimplemented.h), and with a warning in diags (when
+ * not NULL) at the node's statement in file, out of memory or a mesh
+ * over MESH_MAX_VERTICES. A node that describes nothing
  * (no coord, too few heights) gives true and an empty mesh. Bad indices
  * are skipped, never read out of bounds. */
 bool mesh_build(const Node *geometry, Mesh *out, DiagList *diags, const char *file);

@@ -1,7 +1,8 @@
 /* What each standard node type does beyond its fields, in one table
  * indexed by the type (StandardNode, catalog.h): its behaviour (events,
- * ticks, binding; src/events/world.h) and, for geometry, the builder of
- * its mesh. A type without either has NULL there. */
+ * ticks, binding; src/events/world.h), for geometry the builder of its
+ * mesh, and what the runtime does not do yet for it (unimplemented.h).
+ * A type without one has NULL there. */
 #ifndef VRML_NODE_TRAITS_H
 #define VRML_NODE_TRAITS_H
 
@@ -13,6 +14,11 @@ typedef bool (*MeshBuildFn)(const Node *n, Mesh *out);
 typedef struct {
     const NodeBehaviour *behaviour;
     MeshBuildFn mesh;
+    const char *missing;          /* what is not implemented yet, a phrase
+                                     after the type's name; NULL: none */
+    unsigned missing_in;          /* MISSING_* (unimplemented.h) it affects */
+    bool (*missing_here)(const Node *n); /* only nodes where it is true
+                                            (NULL: every node) */
 } NodeTraits;
 
 /* The traits of a standard type; the empty traits for -1 (PROTO types). */

@@ -72,7 +72,7 @@ RenderStats renderer_stats(const Renderer *r);
  * framebuffer into framebuffer 0 (the context's), which it leaves bound.
  * What it cannot draw as the world says goes to diags as a warning, once
  * each, at the node's statement in f->base_url: a geometry node it cannot
- * mesh (or does not implement: Text), more lights on at a shape than the
+ * mesh (what it does not implement, Text, is unimplemented_warn's), more lights on at a shape than the
  * shaders take (SHADER_MAX_LIGHTS), Background colours past 16. False
  * with an error (out of memory, a GL error) when the frame failed. */
 bool renderer_draw(Renderer *r, const Frame *f, int width, int height, DiagList *diags);
