@@ -59,7 +59,7 @@ add_test(NAME test_image_io COMMAND test_image_io)
 # Render tests (OSMesa, headless). Mesa's own leaks are suppressed for
 # LeakSanitizer in the sanitizer build (render/lsan.supp).
 foreach(t test_cull test_render test_render_nodes test_animated test_corpus_snap test_geometry_events
-  test_transparency)
+  test_transparency test_render_warnings)
   add_executable(${t} ${t}.c)
   target_link_libraries(${t} PRIVATE vrml_headless PkgConfig::CMOCKA)
 endforeach()
@@ -69,11 +69,12 @@ add_test(NAME test_render_nodes COMMAND test_render_nodes)
 add_test(NAME test_animated COMMAND test_animated)
 add_test(NAME test_geometry_events COMMAND test_geometry_events)
 add_test(NAME test_transparency COMMAND test_transparency)
+add_test(NAME test_render_warnings COMMAND test_render_warnings)
 add_test(NAME test_corpus_snap COMMAND test_corpus_snap ${CORPUS})
 add_test(NAME snap_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_determinism.sh
          $<TARGET_FILE:vrml-snap> ${PROJECT_SOURCE_DIR}/worlds/animated_lights.wrl)
 set_tests_properties(test_render test_render_nodes test_animated test_geometry_events test_transparency
-  test_corpus_snap
+  test_render_warnings test_corpus_snap
   snap_determinism PROPERTIES
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/render/lsan.supp")
 

@@ -33,6 +33,8 @@ void diag_set_sink(DiagList *d, DiagSink sink, void *user)
 void diag_addv(DiagList *d, DiagSeverity sev, const char *file, int line,
                int col, const char *fmt, va_list ap)
 {
+    if (!d)
+        return; /* the caller keeps none */
     char buf[1024];
     vsnprintf(buf, sizeof buf, fmt, ap);
     if (d->sink) {

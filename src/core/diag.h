@@ -36,6 +36,7 @@ void diag_init(DiagList *d);
 /* Frees the diagnostics; the sink stays installed. */
 void diag_free(DiagList *d);
 void diag_set_sink(DiagList *d, DiagSink sink, void *user);
+/* d NULL: the diagnostic goes nowhere (a caller that keeps none). */
 void diag_add(DiagList *d, DiagSeverity sev, const char *file, int line,
               int col, const char *fmt, ...)
     __attribute__((format(printf, 6, 7)));

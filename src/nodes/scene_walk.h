@@ -8,8 +8,8 @@
  * draws its chosen child, LOD the level for the viewer's distance,
  * Billboard turns its children to face the viewer, a PROTO instance draws
  * its first body node (4.8.2). */
-#ifndef VRML_COLLECT_H
-#define VRML_COLLECT_H
+#ifndef VRML_SCENE_WALK_H
+#define VRML_SCENE_WALK_H
 
 #include "../core/scene.h"
 #include "matrix.h"

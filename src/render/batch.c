@@ -24,7 +24,7 @@ uint64_t batch_signature(const BatchPart *parts, size_t n)
     uint64_t h = 1469598103934665603ull;
     for (size_t k = 0; k < n; k++) {
         const BatchPart *b = &parts[k];
-        h = mix(h, &b->positions, sizeof b->positions);
+        h = mix(h, &b->mesh_key, sizeof b->mesh_key);
         h = mix(h, &b->mesh_signature, sizeof b->mesh_signature);
         h = mix(h, b->model.m, sizeof b->model.m);
         h = mix(h, b->diffuse, sizeof b->diffuse);

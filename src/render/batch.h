@@ -21,6 +21,7 @@ typedef struct {
     const float *positions, *normals; /* object space; normals may be NULL */
     const uint32_t *indices;
     uint32_t vertex_count, index_count;
+    uint64_t mesh_key;                /* node_key of its geometry node */
     uint32_t mesh_signature;          /* changes when the mesh does */
     Mat4 model;
     float diffuse[3], specular[3], emissive[3];

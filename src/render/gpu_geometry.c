@@ -67,27 +67,34 @@ static size_t index_pos(const GpuGeometry *g, uint64_t key)
     return k;
 }
 
+/* Fills the map again after slots moved or it grew. A map big enough is
+ * refilled in place, so that after meshes were dropped (the map never
+ * needs to grow then) it cannot fail and be left naming old slots. */
 static bool index_rebuild(GpuGeometry *g)
 {
     size_t cap = 64;
     while (cap < g->nmeshes * 2 + 2)
         cap *= 2;
-    uint64_t *keys = calloc(cap, sizeof *keys);
-    size_t *slots = calloc(cap, sizeof *slots);
-    if (!keys || !slots) {
-        free(keys);
-        free(slots);
-        return false;
+    if (g->index_cap >= cap) {
+        memset(g->index_keys, 0, g->index_cap * sizeof *g->index_keys);
+    } else {
+        uint64_t *keys = calloc(cap, sizeof *keys);
+        size_t *slots = calloc(cap, sizeof *slots);
+        if (!keys || !slots) {
+            free(keys);
+            free(slots);
+            return false;
+        }
+        free(g->index_keys);
+        free(g->index_slots);
+        g->index_keys = keys;
+        g->index_slots = slots;
+        g->index_cap = cap;
     }
-    free(g->index_keys);
-    free(g->index_slots);
-    g->index_keys = keys;
-    g->index_slots = slots;
-    g->index_cap = cap;
     for (size_t k = 0; k < g->nmeshes; k++) {
-        size_t p = index_pos(g, g->meshes[k].key);
-        keys[p] = g->meshes[k].key;
-        slots[p] = k;
+        size_t p = index_pos(g, g->meshes[k].facts.key);
+        g->index_keys[p] = g->meshes[k].facts.key;
+        g->index_slots[p] = k;
     }
     return true;
 }
@@ -209,15 +216,17 @@ size_t gpu_mesh_for(GpuGeometry *g, const Node *n, DiagList *diags, const char *
         g->meshes[slot].used = true;
         return g->meshes[slot].failed ? NO_INDEX : slot;
     }
+    /* a failure warned of is not warned of again as the node changes */
+    bool warned = slot != NO_INDEX && g->meshes[slot].warned;
     Mesh m;
-    bool built = mesh_build(n, &m, diags, file);
+    bool built = mesh_build(n, &m, warned ? NULL : diags, file);
     if (slot == NO_INDEX) {
         if (!GROW(g->meshes, g->meshes_cap, g->nmeshes + 1, 64)) {
             mesh_free(&m);
             return NO_INDEX;
         }
         slot = g->nmeshes++;
-        g->meshes[slot].key = key;
+        g->meshes[slot].facts.key = key;
         if (g->nmeshes * 2 + 2 > g->index_cap) {
             if (!index_rebuild(g)) {
                 g->nmeshes--;
@@ -234,10 +243,11 @@ size_t gpu_mesh_for(GpuGeometry *g, const Node *n, DiagList *diags, const char *
     }
     GpuMesh *s = &g->meshes[slot];
     memset(s, 0, sizeof *s);
-    s->key = key;
+    s->facts.key = key;
     s->facts.signature = sig;
     s->used = true;
     s->failed = !built;
+    s->warned = warned || (!built && diags);
     if (!built)
         return NO_INDEX;
     upload(s, &m);

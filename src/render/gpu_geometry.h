@@ -31,11 +31,12 @@ typedef struct {
 } Culled;
 
 typedef struct {
-    MeshFacts facts;     /* first: a Draw points at it */
-    uint64_t key;        /* node_key of the geometry node */
+    MeshFacts facts;     /* first: a Draw points at it; facts.key is the
+                            node_key of the geometry node */
     bool used;           /* drawn this frame (others are dropped) */
-    bool failed;         /* it could not be built: warned of, kept so that
-                            it is not tried (and warned of) every frame */
+    bool failed;         /* it could not be built: kept so that it is not
+                            tried every frame, only when the node changes */
+    bool warned;         /* its failure was warned of: never again */
     GLuint vao, buffers[5];
     bool has_normals;
     Culled culled;

@@ -77,6 +77,7 @@ void plan_batch_part(const Draw *d, BatchPart *b)
     b->indices = m->cpu_indices;
     b->vertex_count = m->cpu_vertices;
     b->index_count = m->index_count;
+    b->mesh_key = m->key;
     b->mesh_signature = m->signature;
     b->model = d->item->model;
     const Node *mat = node_typed_in_field(d->item->appearance, WF_material, STANDARD_Material);

@@ -21,6 +21,7 @@
 /* What the plan needs to know of a mesh (gpu_geometry.h keeps one per
  * geometry node). */
 typedef struct {
+    uint64_t key;                       /* node_key of the geometry node */
     MeshPrimitive primitive;
     bool solid, has_colors, has_normals;
     float bbox_min[3], bbox_max[3];

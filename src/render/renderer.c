@@ -42,10 +42,13 @@ struct Renderer {
     RenderStats stats;       /* of the last frame */
     unsigned frame;
     Fog fog;                 /* this frame's */
-    uint64_t *warned;        /* node keys warned of, for "once each" */
+    uint64_t *warned;        /* node keys warned of, for "once each"; a
+                                scene's key (scene_key) for its lights */
     size_t nwarned, warned_cap;
-    bool warned_lights;      /* more lights than the shaders take */
 };
+
+/* A key no node has, for what is warned of once a scene. */
+static uint64_t scene_key(const Node *any) { return (uint64_t)any->serial << 32 | UINT32_MAX; }
 
 /* Whether this is the first warning about the node with key k. */
 static bool first_warning(Renderer *r, uint64_t k)
@@ -95,6 +98,7 @@ void renderer_reset(Renderer *r)
 {
     gpu_geometry_reset(&r->geometry);
     textures_reset(&r->textures);
+    r->nwarned = 0; /* as a new renderer, it warns again */
 }
 
 void renderer_free(Renderer *r)
@@ -283,12 +287,12 @@ static bool light_pass(Renderer *r, const Frame *f, const DrawItem *const *sets,
 
 /* The two full-screen programs of depth peeling, linked when first
  * needed. */
-static bool peel_programs(Renderer *r)
+static bool peel_programs(Renderer *r, DiagList *diags)
 {
     Peel *p = &r->peel;
     if (p->programs_failed)
         return false; /* not tried every frame */
-    char err[512]; /* the frame goes on without peeling */
+    char err[512] = "";
     if (!p->composite && (p->composite = program_link("", full_screen_vertex_shader, peel_composite_fragment_shader,
                                                       false, err, sizeof err)))
         r->stats.programs_linked++;
@@ -297,6 +301,9 @@ static bool peel_programs(Renderer *r)
                                    sizeof err)))
         r->stats.programs_linked++;
     p->programs_failed = !p->composite || !p->resolve;
+    if (p->programs_failed) /* the frames go on, blending in shape order */
+        diag_add(diags, DIAG_WARNING, "(renderer)", 0, 0,
+                 "transparent shapes are blended in shape order, not depth-peeled: %s", err);
     return !p->programs_failed;
 }
 
@@ -305,11 +312,12 @@ static bool peel_programs(Renderer *r)
  * had; behind the last layer, or without the buffers, blended farthest
  * box centre first. */
 static bool draw_transparent(Renderer *r, const Frame *f, const Draw *draws, const Drawable *drs, size_t n,
-                             const Camera *cam, int width, int height, bool own, char *err, size_t errn)
+                             const Camera *cam, int width, int height, bool own, DiagList *diags, char *err,
+                             size_t errn)
 {
     Peel *pl = &r->peel;
     GLuint colour_fbo = own ? r->framebuffers.colour_fbo : 0;
-    bool peel = own && r->peel_layers > 0 && peel_programs(r) && peel_size(pl, width, height);
+    bool peel = own && r->peel_layers > 0 && peel_programs(r, diags) && peel_size(pl, width, height);
     glBindFramebuffer(GL_FRAMEBUFFER, colour_fbo); /* peel_size may have bound another */
     bool ok = true;
     int layer = 0;
@@ -352,7 +360,15 @@ static bool draw_transparent(Renderer *r, const Frame *f, const Draw *draws, con
 void renderer_set_peel_layers(Renderer *r, int n) { r->peel_layers = n < 0 ? 0 : n; }
 void renderer_set_lighting(Renderer *r, RenderLighting how) { r->lighting = how; }
 void renderer_set_culling(Renderer *r, RenderCulling how) { r->culling = how; }
-void renderer_set_images(Renderer *r, const TextureImages *images) { r->textures.images = images; }
+void renderer_set_images(Renderer *r, TextureImages *images)
+{
+    r->textures.images = images;
+    if (images) {
+        GLint max = 0;
+        glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max);
+        images->max_size = max;
+    }
+}
 void renderer_keep_programs(Renderer *r, size_t n) { programs_keep(&r->programs, n); }
 RenderStats renderer_stats(const Renderer *r) { return r->stats; }
 
@@ -414,8 +430,7 @@ static size_t plan_drawables(Renderer *r, const Frame *f, const Draw *draws, siz
 static void frame_warnings(Renderer *r, const Frame *f, DiagList *diags)
 {
     const char *file = f->base_url ? f->base_url : "(world)";
-    if (r->light_lists.dropped && !r->warned_lights) {
-        r->warned_lights = true;
+    if (r->light_lists.dropped && f->nlights && first_warning(r, scene_key(f->lights[0].node))) {
         diag_add(diags, DIAG_WARNING, file, 0, 0,
                  "%zu light%s more than the %d the shaders take shine on a shape; the last ones in the file do "
                  "not light it",
@@ -505,7 +520,7 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, DiagList 
     for (; k < nd && ok && !drs[k].transparent; k++)
         ok = draw_drawable(r, f, draws, &drs[k], &cam, width, height, PEEL_NONE, err, errn);
     if (ok && k < nd)
-        ok = draw_transparent(r, f, draws, drs + k, nd - k, &cam, width, height, own, err, errn);
+        ok = draw_transparent(r, f, draws, drs + k, nd - k, &cam, width, height, own, diags, err, errn);
     if (own) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, fb->colour_fbo);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);

@@ -18,9 +18,10 @@ typedef struct Renderer Renderer;
  * cannot compile the shaders or memory runs out. */
 Renderer *renderer_new(DiagList *diags);
 void renderer_free(Renderer *r);
-/* Forgets every mesh, batch and texture, to free their memory at once.
- * The caches are keyed by node_key, so a new scene need not call it: no
- * node of it is taken for one of a scene drawn before. */
+/* Forgets every mesh, batch and texture, to free their memory at once,
+ * and what it warned of (it warns again, as a new renderer would). The
+ * caches are keyed by node_key, so a new scene need not call it: no node
+ * of it is taken for one of a scene drawn before. */
 void renderer_reset(Renderer *r);
 
 /* How opaque lit shapes are lit (framebuffers.h): AUTO defers when they have
@@ -40,9 +41,11 @@ typedef enum { RENDER_CULLING_AUTO, RENDER_CULLING_OFF, RENDER_CULLING_ALL } Ren
 void renderer_set_culling(Renderer *r, RenderCulling how);
 
 /* The pixels of the frames' textures, made before each frame is drawn by
- * the image step (texture_images.h), which the host owns; NULL (the
- * default): every texture is drawn as none. */
-void renderer_set_images(Renderer *r, const TextureImages *images);
+ * the image step (texture_images.h), which the host owns and which
+ * feeds this renderer only (it frees uploaded pixels and learns the
+ * GPU's largest texture); NULL (the default): every texture is drawn as
+ * none. */
+void renderer_set_images(Renderer *r, TextureImages *images);
 
 /* Shader programs are linked per variant and per number of lights of
  * each kind, when first needed, and kept; past n of them (at most and by

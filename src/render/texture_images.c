@@ -72,6 +72,36 @@ static bool from_file(const unsigned char *px, int w, int h, int c, TextureImage
     return true;
 }
 
+/* Halves the image (2x2 box average; an odd last row or column is
+ * averaged with itself) until each side is at most max. False when
+ * memory runs out. */
+static bool fit(TextureImage *t, int max)
+{
+    while (max > 0 && (t->width > max || t->height > max)) {
+        int w = t->width > 1 ? t->width / 2 : 1, h = t->height > 1 ? t->height / 2 : 1;
+        unsigned char *o = malloc((size_t)w * (size_t)h * 4);
+        if (!o)
+            return false;
+        for (int y = 0; y < h; y++)
+            for (int x = 0; x < w; x++)
+                for (int c = 0; c < 4; c++) {
+                    int x0 = t->width > 1 ? 2 * x : 0, y0 = t->height > 1 ? 2 * y : 0;
+                    int x1 = t->width > 1 ? x0 + 1 : 0, y1 = t->height > 1 ? y0 + 1 : 0;
+                    unsigned sum = 0;
+                    const int xs[2] = { x0, x1 }, ys[2] = { y0, y1 };
+                    for (int j = 0; j < 2; j++)
+                        for (int i = 0; i < 2; i++)
+                            sum += t->rgba[((size_t)ys[j] * (size_t)t->width + (size_t)xs[i]) * 4 + (size_t)c];
+                    o[((size_t)y * (size_t)w + (size_t)x) * 4 + (size_t)c] = (unsigned char)((sum + 2) / 4);
+                }
+        free(t->rgba);
+        t->rgba = o;
+        t->width = w;
+        t->height = h;
+    }
+    return true;
+}
+
 /* 6.22: the first of its URLs that reads as an image (4.5.2), relative to
  * base (4.5.3: inside a PROTO too, the file that instantiates it).
  * Without one, why the first URL failed goes to why. */
@@ -158,6 +188,11 @@ static void update_one(TextureImages *ti, const Node *t, const char *base, DiagL
     e->last_used = ti->frame;
     char why[600] = "";
     e->ok = pixel ? pixel_texture(t, &e->image) : image_texture(ti, t, base, &e->image, why, sizeof why);
+    if (e->ok && !fit(&e->image, ti->max_size)) {
+        free(e->image.rgba);
+        memset(&e->image, 0, sizeof e->image);
+        e->ok = false;
+    }
     if (e->ok)
         e->image.translucent = translucent(&e->image);
     size_t urls = pixel ? 0 : t->values[F_ImageTexture_url].u.mf.count;
@@ -201,4 +236,22 @@ const TextureImage *texture_images_get(const TextureImages *ti, const Node *t, u
         return NULL;
     *signature = e->signature;
     return &e->image;
+}
+
+void texture_images_uploaded(TextureImages *ti, const Node *t)
+{
+    TextureEntry *e = find(ti, node_key(t));
+    if (e) {
+        free(e->image.rgba);
+        e->image.rgba = NULL;
+    }
+}
+
+void texture_images_forget(TextureImages *ti, uint64_t key)
+{
+    TextureEntry *e = find(ti, key);
+    if (e && e->ok) { /* one none could be had stays: warned of once */
+        free(e->image.rgba);
+        *e = ti->items[--ti->count];
+    }
 }

@@ -7,8 +7,11 @@
  *
  * Kept by node_key and made again when the node changes; a texture none
  * of whose URLs reads is kept as none and warned of once, at its
- * statement. Pixels no frame asked for in TEXTURE_IMAGES_IDLE_FRAMES
- * frames are dropped. */
+ * statement. An image larger than the GPU takes (max_size) is halved
+ * until it fits. The pixels go once the GPU has them (one image step
+ * feeds one renderer); the GPU cache forgets an entry when it drops its
+ * texture, so that the next frame's step makes the pixels again. Entries
+ * no frame asked for in TEXTURE_IMAGES_IDLE_FRAMES frames are dropped. */
 #ifndef VRML_TEXTURE_IMAGES_H
 #define VRML_TEXTURE_IMAGES_H
 
@@ -23,7 +26,7 @@
 #define TEXTURE_IMAGES_IDLE_FRAMES 32
 
 typedef struct {
-    unsigned char *rgba;  /* width * height * 4, owned */
+    unsigned char *rgba;  /* width * height * 4, owned; NULL once uploaded */
     int width, height;
     int components;       /* 1 to 4 (Table 4.5) */
     bool translucent;     /* some alpha below 255 */
@@ -52,6 +55,7 @@ typedef struct {
     unsigned frame;
     const Loader *loader; /* NULL: loader_local */
     ImageReader reader;   /* NULL read: no ImageTexture reads */
+    int max_size;         /* the GPU's largest texture side; 0: no limit */
 } TextureImages;
 
 void texture_images_init(TextureImages *ti, const Loader *loader, const ImageReader *reader);
@@ -64,5 +68,10 @@ void texture_images_update(TextureImages *ti, const Frame *f, DiagList *diags);
 /* The pixels of texture node t as the last update made them, or NULL
  * (not made, or none could be had); *signature: t's change count then. */
 const TextureImage *texture_images_get(const TextureImages *ti, const Node *t, uint32_t *signature);
+/* The GPU has t's pixels: they are freed (what else is known stays). */
+void texture_images_uploaded(TextureImages *ti, const Node *t);
+/* The GPU dropped the texture of node key: the entry goes, and a frame
+ * that draws it again makes its pixels again. */
+void texture_images_forget(TextureImages *ti, uint64_t key);
 
 #endif

@@ -10,11 +10,20 @@
 
 void textures_init(Textures *ts) { memset(ts, 0, sizeof *ts); }
 
+/* Drops texture k (indices move); the image step makes its pixels again
+ * when a frame draws it. */
+static void drop(Textures *ts, size_t k)
+{
+    glDeleteTextures(1, &ts->items[k].id);
+    if (ts->images)
+        texture_images_forget(ts->images, ts->items[k].key);
+    ts->items[k] = ts->items[--ts->count];
+}
+
 void textures_reset(Textures *ts)
 {
-    for (size_t k = 0; k < ts->count; k++)
-        glDeleteTextures(1, &ts->items[k].id);
-    ts->count = 0;
+    while (ts->count)
+        drop(ts, ts->count - 1);
 }
 
 void textures_free(Textures *ts)
@@ -30,13 +39,10 @@ void textures_begin_frame(Textures *ts) { ts->frame++; }
 void textures_end_frame(Textures *ts)
 {
     for (size_t k = 0; k < ts->count;) {
-        GpuTexture *g = &ts->items[k];
-        if (ts->frame - g->last_used >= TEXTURES_IDLE_FRAMES) {
-            glDeleteTextures(1, &g->id);
-            *g = ts->items[--ts->count];
-        } else {
+        if (ts->frame - ts->items[k].last_used >= TEXTURES_IDLE_FRAMES)
+            drop(ts, k);
+        else
             k++;
-        }
     }
 }
 
@@ -79,11 +85,20 @@ size_t textures_for(Textures *ts, const Node *t)
     if (slot != NO_INDEX) {
         GpuTexture *g = &ts->items[slot];
         g->last_used = ts->frame;
-        if (g->signature == signature)
+        if (g->signature == signature) {
+            if (img->rgba) /* made again after the step dropped it idle */
+                texture_images_uploaded(ts->images, t);
             return slot;
+        }
+        if (!img->rgba)
+            return NO_INDEX; /* cannot be: the pixels go only once uploaded */
         /* changed: made again in its slot, so indices stay */
         glDeleteTextures(1, &g->id);
     } else {
+        if (!img->rgba) { /* the entry of another renderer's upload */
+            texture_images_forget(ts->images, key);
+            return NO_INDEX;
+        }
         if (!GROW(ts->items, ts->cap, ts->count + 1, 16))
             return NO_INDEX;
         slot = ts->count++;
@@ -96,5 +111,6 @@ size_t textures_for(Textures *ts, const Node *t)
     g->components = img->components;
     g->translucent = img->translucent;
     upload(g, t, img, pixel);
+    texture_images_uploaded(ts->images, t);
     return slot;
 }

@@ -28,7 +28,7 @@ typedef struct {
     GpuTexture *items;
     size_t count, cap;
     unsigned frame;
-    const TextureImages *images; /* the pixels; NULL: none */
+    TextureImages *images; /* the pixels; NULL: none */
 } Textures;
 
 void textures_init(Textures *ts);
@@ -41,7 +41,8 @@ void textures_end_frame(Textures *ts);
 
 /* The index of texture node t's texture, NO_INDEX (plan.h) for other
  * types (MovieTexture) and for one whose pixels the image step did not
- * make. Indices stay valid for the frame. */
+ * make. Uploaded pixels are freed in the image step. Indices stay valid
+ * for the frame. */
 size_t textures_for(Textures *ts, const Node *t);
 
 #endif
