@@ -50,7 +50,8 @@ add_library(vrml_events STATIC
   src/events/clock.c
   src/events/timeline.c
   src/events/trace.c
-  src/events/world.c)
+  src/events/world.c
+  src/events/world_adopt.c)
 target_link_libraries(vrml_events PUBLIC vrml_core)
 
 add_library(vrml_nodes STATIC

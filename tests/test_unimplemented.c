@@ -15,15 +15,20 @@ static void warn_text(Parsed *p, const char *text, unsigned uses)
     unimplemented_warn(&u, p->scene, 0, uses, &p->diags);
 }
 
-static void expect_warning(const Diag *d, int line, int col, const char *starts)
+static void expect_warning_in(const Diag *d, const char *file, int line, int col, const char *starts)
 {
     if (d->line != line || d->col != col || strncmp(d->message, starts, strlen(starts)) != 0)
         fprintf(stderr, "wanted %d:%d '%s...', got %d:%d '%s'\n", line, col, starts, d->line, d->col, d->message);
     assert_int_equal(d->severity, DIAG_WARNING);
     assert_int_equal(d->line, line);
     assert_int_equal(d->col, col);
-    assert_string_equal(d->file, "t.wrl");
+    assert_string_equal(d->file, file);
     assert_memory_equal(d->message, starts, strlen(starts));
+}
+
+static void expect_warning(const Diag *d, int line, int col, const char *starts)
+{
+    expect_warning_in(d, "t.wrl", line, col, starts);
 }
 
 static void test_once_per_type_at_first(void **state)
@@ -59,6 +64,25 @@ static void test_proto_definitions_only_when_instantiated(void **state)
     /* the instance on line 6 makes the Text; Clip is never used */
     assert_int_equal(p.diags.count, 1);
     expect_warning(&p.diags.items[0], 6, 1, "Text is not implemented yet");
+    parsed_free(&p);
+}
+
+/* An instance's copies are made after its field values, but the
+ * instance's statement comes first in the file: the Text of its body is
+ * told of there, not at the Text of its field value. */
+static void test_first_statement_in_file_order(void **state)
+{
+    (void)state;
+    Parsed p;
+    warn_text(&p,
+              "#VRML V2.0 utf8\n"
+              "PROTO Labelled [ field SFNode extra NULL ] { Shape { geometry Text {} } }\n"
+              "Labelled {\n"
+              "  extra Shape { geometry Text {} }\n"
+              "}\n",
+              MISSING_ANY);
+    assert_int_equal(p.diags.count, 1);
+    expect_warning(&p.diags.items[0], 3, 1, "Text is not implemented yet");
     parsed_free(&p);
 }
 
@@ -124,7 +148,7 @@ static void test_nodes_gained_later(void **state)
     assert_int_equal(p.diags.count, 2); /* warn_text's and this one's */
     size_t first = p.scene->node_count;
     const char *more = "#VRML V2.0 utf8\nShape { geometry Text {} }\nTouchSensor {}\n";
-    Scene *gained = vrml_parse_memory(&p.reg, "t.wrl", more, strlen(more), &p.diags);
+    Scene *gained = vrml_parse_memory(&p.reg, "more.wrl", more, strlen(more), &p.diags);
     assert_non_null(gained);
     Value roots;
     assert_true(scene_absorb(p.scene, gained, &roots));
@@ -132,7 +156,7 @@ static void test_nodes_gained_later(void **state)
     value_free(&roots);
     unimplemented_warn(&u, p.scene, first, MISSING_ANY, &p.diags);
     assert_int_equal(p.diags.count, 3);
-    expect_warning(&p.diags.items[2], 3, 1, "TouchSensor is not implemented yet");
+    expect_warning_in(&p.diags.items[2], "more.wrl", 3, 1, "TouchSensor is not implemented yet");
     /* nothing new: nothing more */
     unimplemented_warn(&u, p.scene, 0, MISSING_ANY, &p.diags);
     assert_int_equal(p.diags.count, 3);
@@ -144,6 +168,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_once_per_type_at_first),
         cmocka_unit_test(test_proto_definitions_only_when_instantiated),
+        cmocka_unit_test(test_first_statement_in_file_order),
         cmocka_unit_test(test_only_the_parts_used),
         cmocka_unit_test(test_background_only_with_a_panorama),
         cmocka_unit_test(test_nodes_gained_later),

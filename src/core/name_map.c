@@ -56,9 +56,16 @@ static bool grow(NameMap *m)
 
 bool name_map_put(NameMap *m, const char *key, void *value)
 {
-    if ((m->count + 1) * 2 > m->cap && !grow(m))
-        return false;
-    size_t k = slot(m, key);
+    size_t k = m->cap ? slot(m, key) : 0;
+    if (m->cap && m->keys[k]) { /* a key there: replaced in place */
+        m->values[k] = value;
+        return true;
+    }
+    if ((m->count + 1) * 2 > m->cap) {
+        if (!grow(m))
+            return false;
+        k = slot(m, key);
+    }
     if (!m->keys[k]) {
         size_t n = strlen(key) + 1;
         m->keys[k] = malloc(n);

@@ -15,7 +15,7 @@ typedef struct {
 void name_map_init(NameMap *m);
 void name_map_free(NameMap *m);
 /* Inserts or replaces (a later DEF of a name hides the earlier one,
- * spec 4.6.2). Returns false when out of memory. */
+ * spec 4.6.2). Returns false when out of memory; replacing never fails. */
 bool name_map_put(NameMap *m, const char *key, void *value);
 void *name_map_get(const NameMap *m, const char *key);
 

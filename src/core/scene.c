@@ -105,6 +105,9 @@ void scene_free(Scene *s)
     free(s->routes);
     free(s->externals);
     free(s->url);
+    for (size_t k = 0; k < s->file_count; k++)
+        free(s->files[k].url);
+    free(s->files);
     free(s);
 }
 
@@ -253,11 +256,18 @@ bool scene_absorb(Scene *into, Scene *from, Value *roots)
         !reserve((void ***)&into->routes, into->route_count, &into->route_cap, from->route_count) ||
         !reserve((void ***)&into->types, into->type_count, &into->type_cap, from->type_count) ||
         !reserve((void ***)&into->protos, into->proto_count, &into->proto_cap, from->proto_count) ||
-        !reserve((void ***)&into->externals, into->external_count, &into->external_cap, from->external_count)) {
+        !reserve((void ***)&into->externals, into->external_count, &into->external_cap, from->external_count) ||
+        !GROW(into->files, into->file_cap, into->file_count + 1 + from->file_count, 4)) {
         free(r);
         scene_free(from);
         return false;
     }
+    uint32_t base = (uint32_t)into->node_count;
+    into->files[into->file_count++] = (SceneFile){ base, from->url };
+    from->url = NULL;
+    for (size_t k = 0; k < from->file_count; k++) /* what from had absorbed */
+        into->files[into->file_count++] = (SceneFile){ base + from->files[k].first_id, from->files[k].url };
+    from->file_count = 0;
     for (size_t k = 0; k < from->node_count; k++) {
         Node *n = from->nodes[k];
         if (n) {
@@ -283,31 +293,62 @@ bool scene_absorb(Scene *into, Scene *from, Value *roots)
     return true;
 }
 
-size_t route_list_drop(Route **routes, size_t n, const bool *gone)
+/* The routes of a list that stay, closed up; freed too when `free_gone`. */
+static size_t routes_keep(Route **routes, size_t n, const bool *gone, bool free_gone)
 {
     size_t kept = 0;
     for (size_t k = 0; k < n; k++) {
-        if (gone[routes[k]->from->id] || gone[routes[k]->to->id])
-            free(routes[k]);
-        else
+        if (!gone[routes[k]->from->id] && !gone[routes[k]->to->id])
             routes[kept++] = routes[k];
+        else if (free_gone)
+            free(routes[k]);
     }
     return kept;
 }
 
-void scene_release(Scene *s, Node *const *nodes, size_t n)
+const char *scene_node_url(const Scene *s, const Node *n)
 {
-    bool *gone = calloc(s->node_count + 1, sizeof *gone);
-    if (!gone)
-        return; /* kept: a leak until the scene is freed, never a dangling node */
-    for (size_t k = 0; k < n; k++)
-        if (nodes[k] && nodes[k]->id < s->node_count && s->nodes[nodes[k]->id] == nodes[k])
-            gone[nodes[k]->id] = true;
+    while (n->owner)
+        n = n->owner;
+    const char *url = s->url;
+    for (size_t k = 0; k < s->file_count && s->files[k].first_id <= n->id; k++)
+        url = s->files[k].url;
+    return url;
+}
+
+size_t route_list_drop(Route **routes, size_t n, const bool *gone) { return routes_keep(routes, n, gone, true); }
+size_t route_list_keep(Route **routes, size_t n, const bool *gone) { return routes_keep(routes, n, gone, false); }
+
+static bool route_gone(const Route *r, const bool *gone) { return gone[r->from->id] || gone[r->to->id]; }
+
+/* ROUTE statements whose route goes, out of a statement list. */
+static void drop_route_statements(StatementList *l, const bool *gone)
+{
+    size_t kept = 0;
+    for (size_t k = 0; k < l->count; k++)
+        if (l->items[k].kind != ST_ROUTE || !route_gone(l->items[k].u.route, gone))
+            l->items[kept++] = l->items[k];
+    l->count = kept;
+}
+
+void scene_release(Scene *s, const bool *gone)
+{
+    /* first what names the routes that go: the file's ROUTE statements,
+     * those inside kept nodes, kept PROTO instances' copies */
+    drop_route_statements(&s->statements, gone);
+    for (size_t k = 0; k < s->node_count; k++) {
+        Node *n = s->nodes[k];
+        if (!n || gone[k])
+            continue;
+        if (n->inner)
+            drop_route_statements(n->inner, gone);
+        if (n->instance)
+            n->instance->route_count = route_list_keep(n->instance->routes, n->instance->route_count, gone);
+    }
     s->route_count = route_list_drop(s->routes, s->route_count, gone);
     for (size_t k = 0; k < s->node_count; k++)
-        if (gone[k]) {
+        if (gone[k] && s->nodes[k] && !s->nodes[k]->is_template) {
             node_free(s->nodes[k]);
             s->nodes[k] = NULL;
         }
-    free(gone);
 }

@@ -92,10 +92,19 @@ typedef struct ProtoDef {
 #define SCENE_MAX_COPY_DEPTH 1000         /* nodes within nodes while copying
                                              (each ~160 bytes of C stack) */
 
+/* Nodes from another file (scene_absorb): ids from first_id on, up to
+ * the next entry's, were read from url. */
+typedef struct {
+    uint32_t first_id;
+    char *url;                  /* owned */
+} SceneFile;
+
 typedef struct Scene {
     const Registry *registry;
     uint32_t serial;            /* unique in the process, never reused */
     char *url;                  /* where it was read from; owned */
+    SceneFile *files;           /* absorbed files, in id order */
+    size_t file_count, file_cap;
     StatementList statements;   /* the file's top level, in order */
     Node **nodes; size_t node_count, node_cap;
     NodeType **types; size_t type_count, type_cap;
@@ -116,14 +125,22 @@ void scene_free(Scene *s);
  * in order, go to *roots (MFNode). False when out of memory: into is as it
  * was, from freed. A World then adopts them (world_adopt). */
 bool scene_absorb(Scene *into, Scene *from, Value *roots);
-/* Frees nodes nothing will use again (a replaced Inline's, a Script's at
- * shutdown) and the scene's routes from or to them; their ids are never
- * reused: nodes[id] becomes NULL, so every loop over nodes skips NULL.
- * A World must let them go first (world_release). */
-void scene_release(Scene *s, Node *const *nodes, size_t n);
+/* The file node n was read from: s->url, or an absorbed file's (for
+ * diagnostics at n's line and for URLs relative to it, 4.5.3). A PROTO
+ * instance's copies belong to the instance's file. */
+const char *scene_node_url(const Scene *s, const Node *n);
+/* Frees the nodes marked in gone (by node id; PROTO definitions' nodes
+ * are never freed), which nothing kept may point at any more (a replaced
+ * Inline's, a Script's at shutdown), and the routes from or to them, with
+ * the ROUTE statements and PROTO instances' lists that name them. Ids
+ * are never reused: nodes[id] becomes NULL, so every loop over nodes
+ * skips NULL. A World must let them go first (world_release). */
+void scene_release(Scene *s, const bool *gone);
 /* Frees the routes of a list that start or end at a node marked in gone
- * (indexed by node id) and closes the gap; the count kept. */
+ * (indexed by node id) and closes the gap; the count kept.
+ * route_list_keep only closes the gap (the routes belong elsewhere). */
 size_t route_list_drop(Route **routes, size_t n, const bool *gone);
+size_t route_list_keep(Route **routes, size_t n, const bool *gone);
 
 /* A node of type t with the type's default values (shared node pointers
  * for node defaults). NULL when out of memory. */

@@ -38,9 +38,17 @@ void world_bind(World *w, Node *n, bool bind)
     BindStack *s = &w->bind[kind];
     int at = stack_index(s, n);
     Node *top = s->count ? s->nodes[s->count - 1] : NULL;
+    /* a top not told yet that it is bound (bindable_forget) is told now
+     * if it stays, and nothing if it goes */
+    bool top_told = !s->tell_top;
     if (bind) {
-        if (top == n)
+        if (top == n) {
+            if (!top_told) {
+                s->tell_top = false;
+                send_bound(w, n, true);
+            }
             return; /* rule 5b: already bound */
+        }
         if (at < 0 && !GROW(s->nodes, s->cap, s->count + 1, 4))
             return;
         if (at >= 0) {
@@ -48,8 +56,9 @@ void world_bind(World *w, Node *n, bool bind)
             s->count--;
         }
         s->nodes[s->count++] = n;
+        s->tell_top = false;
         /* rule 8: the old top's FALSE and the new top's TRUE, same time */
-        if (top)
+        if (top && top_told)
             send_bound(w, top, false);
         send_bound(w, n, true);
         return;
@@ -59,7 +68,9 @@ void world_bind(World *w, Node *n, bool bind)
     memmove(&s->nodes[at], &s->nodes[at + 1], (s->count - (size_t)at - 1) * sizeof *s->nodes);
     s->count--;
     if (top == n) {
-        send_bound(w, n, false);
+        s->tell_top = false;
+        if (top_told)
+            send_bound(w, n, false);
         if (s->count)
             send_bound(w, s->nodes[s->count - 1], true);
     }
@@ -71,18 +82,32 @@ Node *world_bound(const World *w, BindKind kind)
     return s->count ? s->nodes[s->count - 1] : NULL;
 }
 
-void bindable_forget(World *w, Node *n)
+void bindable_forget(World *w, const bool *gone)
 {
-    BindKind kind = bind_kind_of(n);
-    if (kind == BIND_KINDS)
-        return;
-    BindStack *s = &w->bind[kind];
-    int at = stack_index(s, n);
-    if (at < 0)
-        return;
-    bool was_top = (size_t)at + 1 == s->count;
-    memmove(&s->nodes[at], &s->nodes[at + 1], (s->count - (size_t)at - 1) * sizeof *s->nodes);
-    s->count--;
-    if (was_top && s->count)
-        send_bound(w, s->nodes[s->count - 1], true);
+    for (int kind = 0; kind < BIND_KINDS; kind++) {
+        BindStack *s = &w->bind[kind];
+        Node *top = s->count ? s->nodes[s->count - 1] : NULL;
+        size_t kept = 0;
+        for (size_t k = 0; k < s->count; k++)
+            if (!gone[s->nodes[k]->id])
+                s->nodes[kept++] = s->nodes[k];
+        s->count = kept;
+        /* 4.6.10: the next node on the stack becomes bound. It is told at
+         * the next tick, a timestamp of its own: at this one it may have
+         * sent isBound FALSE already (4.10.4) */
+        if (kept && s->nodes[kept - 1] != top)
+            s->tell_top = true;
+    }
+}
+
+void bindable_tell_tops(World *w)
+{
+    for (int kind = 0; kind < BIND_KINDS; kind++) {
+        BindStack *s = &w->bind[kind];
+        if (s->tell_top && s->count) {
+            s->tell_top = false;
+            send_bound(w, s->nodes[s->count - 1], true);
+        }
+        s->tell_top = false;
+    }
 }

@@ -119,6 +119,7 @@ void world_send_out(World *w, Node *n, int field, const Value *v)
 /* Breadth-first: deliveries in the order they were queued. */
 static void run_cascade(World *w)
 {
+    world_enter(w);
     w->in_cascade = true;
     while (w->qcount) {
         Delivery d = w->queue[w->qhead];
@@ -135,6 +136,7 @@ static void run_cascade(World *w)
         value_free(&d.value);
     }
     w->in_cascade = false;
+    world_leave(w);
 }
 
 bool world_send(World *w, Node *n, int field, const Value *v, double t)
@@ -162,6 +164,7 @@ void world_tick(World *w)
 {
     /* 1. the frame's timestamp; a new one starts a new round of 4.10.4 */
     double now = clock_now(w->clock);
+    world_enter(w);
     bool first = !w->started;
     if (first || now != w->now)
         w->epoch++;
@@ -171,7 +174,7 @@ void world_tick(World *w)
         /* 4.6.10 rule 4: the first node of each bindable kind in the
          * file is bound, and sends isBound TRUE */
         bool done[BIND_KINDS] = { false };
-        for (size_t k = 0; k < w->scene->node_count; k++) {
+        for (size_t k = 0; k < w->file_nodes; k++) {
             Node *n = w->scene->nodes[k];
             BindKind kind = n ? bind_kind_of(n) : BIND_KINDS;
             if (kind != BIND_KINDS && !n->is_template && !done[kind]) {
@@ -180,6 +183,8 @@ void world_tick(World *w)
             }
         }
     }
+    /* a stack whose bound node was let go tells the next one now */
+    bindable_tell_tops(w);
     /* 2. events sent in from outside, each its own cascade, first to
      *    their eventIns */
     size_t done = 0;
@@ -213,6 +218,7 @@ void world_tick(World *w)
         w->again[k]->type->behaviour->tick(w, w->again[k], now);
     w->nagain = 0;
     w->in_tick = false;
+    world_leave(w);
 }
 
 void world_tick_again(World *w, Node *n)

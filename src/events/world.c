@@ -43,6 +43,9 @@ FieldRt *world_field_rt(World *w, const Node *n, int field)
 
 static bool push_target(Target **a, uint32_t *n, Node *node, int field)
 {
+    for (uint32_t k = 0; k < *n; k++)
+        if ((*a)[k].node == node && (*a)[k].field == field)
+            return true; /* already there: adopting again after a failure */
     Target *t = realloc(*a, (*n + 1) * sizeof *t);
     if (!t)
         return false;
@@ -58,7 +61,7 @@ static bool same_route(const Route *r, const Node *from, int ff, const Node *to,
 }
 
 /* Adds r to its source's list unless an identical one is there (4.10.2). */
-static bool attach_route(World *w, Route *r)
+bool world_attach_route(World *w, Route *r)
 {
     FieldRt *f = world_field_rt(w, r->from, r->from_field);
     if (!f || !world_field_rt(w, r->to, r->to_field))
@@ -74,7 +77,7 @@ static bool attach_route(World *w, Route *r)
 
 /* 4.8.2: events into an instance's interface reach the inner members
  * IS'd to it; events out of inner members leave through the interface. */
-static bool attach_instance(World *w, Node *inst)
+bool world_attach_instance(World *w, Node *inst)
 {
     const ProtoInstance *pi = inst->instance;
     for (size_t k = 0; k < pi->link_count; k++) {
@@ -94,10 +97,7 @@ static bool attach_instance(World *w, Node *inst)
     return true;
 }
 
-/* A warning about what the world could not do (no place in a file). */
-static void report(World *w, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-
-static void report(World *w, const char *fmt, ...)
+void world_report(World *w, const char *fmt, ...)
 {
     if (!w->diags)
         return;
@@ -109,54 +109,13 @@ static void report(World *w, const char *fmt, ...)
 
 void world_report_to(World *w, DiagList *diags) { w->diags = diags; }
 
-void world_warn(World *w, const char *what) { report(w, "%s", what); }
+void world_warn(World *w, const char *what) { world_report(w, "%s", what); }
 
-static uint32_t next_serial(World *w, const char *type)
+uint32_t world_next_serial(World *w, const char *type)
 {
     uintptr_t n = (uintptr_t)name_map_get(&w->type_counts, type) + 1;
     name_map_put(&w->type_counts, type, (void *)n);
     return (uint32_t)n;
-}
-
-/* Nodes [w->adopted_nodes, node_count) and routes [w->adopted_routes,
- * route_count) of the scene join the world: labels' serials, PROTO
- * links, ticks, routes, then each behaviour's init. */
-static bool adopt_new(World *w)
-{
-    Scene *scene = w->scene;
-    size_t first = w->adopted_nodes;
-    for (size_t k = first; k < scene->node_count; k++) {
-        Node *n = scene->nodes[k];
-        if (!n || n->is_template)
-            continue;
-        if (!world_rt(w, n))
-            return false;
-        w->rt[n->id].serial = next_serial(w, n->type->name);
-        if (n->instance && !attach_instance(w, n))
-            return false;
-        const NodeBehaviour *b = n->type->behaviour;
-        if (b && b->tick) {
-            if (!GROW(w->timed, w->timed_cap, w->ntimed + 1, 64))
-                return false;
-            w->timed[w->ntimed++] = n;
-        }
-        if (w->labels_built && !name_map_put(&w->labels, world_label(w, n), n))
-            return false;
-    }
-    for (size_t k = w->adopted_routes; k < scene->route_count; k++) {
-        Route *r = scene->routes[k];
-        if (!r->from->is_template && !r->to->is_template && !attach_route(w, r))
-            return false;
-    }
-    w->adopted_nodes = scene->node_count;
-    w->adopted_routes = scene->route_count;
-    for (size_t k = first; k < scene->node_count; k++) {
-        Node *n = scene->nodes[k];
-        const NodeBehaviour *b = n ? n->type->behaviour : NULL;
-        if (n && !n->is_template && b && b->init && !b->init(w, n))
-            return false;
-    }
-    return true;
 }
 
 World *world_new(Scene *scene, const Clock *clock)
@@ -170,22 +129,15 @@ World *world_new(Scene *scene, const Clock *clock)
     name_map_init(&w->type_counts);
     w->nrt = scene->node_count;
     w->rt = calloc(w->nrt ? w->nrt : 1, sizeof *w->rt);
-    if (!w->rt || !adopt_new(w)) {
+    w->file_nodes = scene->node_count;
+    if (!w->rt || !world_adopt_new(w)) {
         world_free(w);
         return NULL;
     }
     return w;
 }
 
-bool world_adopt(World *w)
-{
-    if (adopt_new(w))
-        return true;
-    report(w, "out of memory: nodes made while the world runs could not join it");
-    return false;
-}
-
-static void node_rt_free(NodeRt *r)
+void node_rt_free(NodeRt *r)
 {
     for (int j = 0; j < r->nfields; j++) {
         free(r->fields[j].routes);
@@ -220,6 +172,7 @@ void world_free(World *w)
     free(w->queue);
     free(w->again);
     free(w->pending);
+    free(w->releasing);
     free(w->rt);
     free(w->timed);
     name_map_free(&w->labels);
@@ -272,7 +225,7 @@ bool world_add_route(World *w, Node *from, int from_field, Node *to, int to_fiel
         return false;
     }
     w->own_routes[w->nown++] = r;
-    return attach_route(w, r);
+    return world_attach_route(w, r);
 }
 
 bool world_delete_route(World *w, Node *from, int from_field, Node *to, int to_field)
@@ -306,7 +259,7 @@ const char *world_label(World *w, const Node *n)
         snprintf(buf, sizeof buf, "%s", n->name);
     else {
         if (!r->serial)
-            r->serial = next_serial(w, n->type->name);
+            r->serial = world_next_serial(w, n->type->name);
         snprintf(buf, sizeof buf, "%s#%u", n->type->name, r->serial);
     }
     r->label = str_dup(buf);
@@ -334,88 +287,4 @@ void event_name(const FieldDef *f, bool as_out, char *buf, size_t n)
         snprintf(buf, n, as_out ? "%s_changed" : "set_%s", f->name);
     else
         snprintf(buf, n, "%s", f->name);
-}
-
-/* Keeps the targets of a PROTO link list that are not gone. */
-static void keep_targets(Target *t, uint32_t *n, const bool *gone)
-{
-    uint32_t kept = 0;
-    for (uint32_t k = 0; k < *n; k++)
-        if (!gone[t[k].node->id])
-            t[kept++] = t[k];
-    *n = kept;
-}
-
-void world_release(World *w, Node *const *nodes, size_t n)
-{
-    Scene *s = w->scene;
-    bool *gone = calloc(s->node_count + 1, sizeof *gone);
-    if (!gone) {
-        report(w, "out of memory: %zu node%s could not be let go; they are kept", n, n == 1 ? "" : "s");
-        return;
-    }
-    for (size_t k = 0; k < n; k++)
-        if (nodes[k] && nodes[k]->id < s->node_count && s->nodes[nodes[k]->id] == nodes[k])
-            gone[nodes[k]->id] = true;
-    for (size_t k = 0; k < s->node_count; k++) {
-        Node *g = s->nodes[k];
-        if (!gone[k] || g->is_template || k >= w->nrt)
-            continue;
-        const NodeBehaviour *b = g->type->behaviour;
-        if (b && b->destroy && w->rt[k].state)
-            b->destroy(w, g);
-        bindable_forget(w, g); /* 4.6.10: the stack goes on without it */
-    }
-    /* nothing of the world points at them any more */
-    size_t kept = 0;
-    for (size_t k = 0; k < w->ntimed; k++)
-        if (!gone[w->timed[k]->id])
-            w->timed[kept++] = w->timed[k];
-    w->ntimed = kept;
-    kept = 0;
-    for (size_t k = 0; k < w->nagain; k++)
-        if (!gone[w->again[k]->id])
-            w->again[kept++] = w->again[k];
-    w->nagain = kept;
-    for (size_t k = 0; k < w->nrt && k < s->node_count; k++) {
-        NodeRt *r = &w->rt[k];
-        for (int j = 0; j < r->nfields && !gone[k]; j++) {
-            FieldRt *f = &r->fields[j];
-            size_t keep = 0;
-            for (size_t i = 0; i < f->nroutes; i++)
-                if (!gone[f->routes[i]->to->id])
-                    f->routes[keep++] = f->routes[i];
-            f->nroutes = keep;
-            keep_targets(f->down, &f->ndown, gone);
-            keep_targets(f->up, &f->nup, gone);
-        }
-    }
-    w->nown = route_list_drop(w->own_routes, w->nown, gone);
-    for (size_t k = 0; k < w->qcount; k++) {
-        Delivery *d = &w->queue[(w->qhead + k) % w->qcap];
-        if (d->to && gone[d->to->id]) {
-            value_free(&d->value);
-            value_init(&d->value, VT_SFBool);
-            d->to = NULL; /* run_cascade skips it */
-        }
-    }
-    kept = 0;
-    for (size_t k = 0; k < w->npending; k++) {
-        if (gone[w->pending[k].node->id])
-            value_free(&w->pending[k].value);
-        else
-            w->pending[kept++] = w->pending[k];
-    }
-    w->npending = kept;
-    for (size_t k = 0; k < w->nrt && k < s->node_count; k++) {
-        if (!gone[k])
-            continue;
-        NodeRt *r = &w->rt[k];
-        if (r->label && w->labels_built && name_map_get(&w->labels, r->label) == s->nodes[k])
-            name_map_put(&w->labels, r->label, NULL);
-        node_rt_free(r);
-        memset(r, 0, sizeof *r);
-    }
-    free(gone);
-    scene_release(s, nodes, n);
 }

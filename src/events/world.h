@@ -59,11 +59,17 @@ void world_report_to(World *w, DiagList *diags);
 /* A world that grows and shrinks while it runs (Inline, Script):
  * world_adopt takes in every node and route the scene gained since the
  * world started or last adopted (scene_absorb, scene_new_node,
- * scene_new_route): their labels (the label map updates), PROTO links,
- * ticks and behaviours. world_release lets nodes go for good: their
- * behaviour state, binding (the stack goes on without them), ticks,
- * routes from and to them, queued events and labels, then frees them
- * (scene_release). False / a warning when out of memory. */
+ * scene_new_route): their labels (the label map updates; a label already
+ * known keeps its node), PROTO links, ticks, then behaviours' init, each
+ * once; false with a warning when out of memory (call again to go on).
+ * world_release lets go of the nodes given and of what they hold (node
+ * fields, PROTO instances' copies), but for what a kept node, the file's
+ * top level or an event in waiting still uses: their behaviour state,
+ * routes from and to them, ticks, events sent in for them, labels, then
+ * scene_release frees them. Asked inside a tick or cascade (by a
+ * behaviour), it waits until the outermost one ends. A bound node let go
+ * leaves the next one of its stack bound, told so (isBound TRUE) at the
+ * next tick (4.6.10). */
 bool world_adopt(World *w);
 void world_release(World *w, Node *const *nodes, size_t n);
 

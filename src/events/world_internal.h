@@ -29,6 +29,8 @@ typedef struct {
     void *state;             /* behaviour state */
     char *label;             /* made when first asked for */
     uint32_t serial;         /* N of Type#N */
+    bool adopted;            /* labels, links and ticks set up */
+    bool inited;             /* its behaviour's init ran */
 } NodeRt;
 
 typedef struct {
@@ -48,6 +50,8 @@ typedef struct {
 typedef struct {
     Node **nodes;            /* bottom to top */
     size_t count, cap;
+    bool tell_top;           /* the top came there by a release: it is
+                                told isBound TRUE at the next tick */
 } BindStack;
 
 struct World {
@@ -58,8 +62,12 @@ struct World {
     size_t nrt;
     Node **timed;            /* time-dependent nodes, creation order */
     size_t ntimed, timed_cap;
+    size_t file_nodes;       /* the nodes of the file (4.6.10 rule 4) */
     size_t adopted_nodes;    /* the scene's nodes and routes the world */
     size_t adopted_routes;   /* has taken in (world_adopt) */
+    Node **releasing;        /* world_release asked while busy */
+    size_t nreleasing, releasing_cap;
+    int busy;                /* ticks and cascades running (world_enter) */
     DiagList *diags;         /* world_report_to; NULL: none */
     Route **own_routes;      /* routes added while running */
     size_t nown, own_cap;
@@ -82,12 +90,30 @@ struct World {
 };
 
 NodeRt *world_rt(World *w, const Node *n);
+void node_rt_free(NodeRt *r);
 /* A warning (world_report_to); what: the message. */
 void world_warn(World *w, const char *what);
-/* Takes a node out of its binding stack without a word to it; the new
- * top of the stack, if it changed, is bound (bindable.c). */
-void bindable_forget(World *w, Node *n);
+void world_report(World *w, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 FieldRt *world_field_rt(World *w, const Node *n, int field);
+bool world_attach_route(World *w, Route *r);
+bool world_attach_instance(World *w, Node *inst);
+uint32_t world_next_serial(World *w, const char *type);
+
+/* Adoption (world_adopt.c): the scene's nodes and routes the world has
+ * not taken in yet join it; false when out of memory (a later call goes
+ * on where it stopped). */
+bool world_adopt_new(World *w);
+/* A tick or cascade begins / ends; when the outermost ends, the nodes
+ * world_release was asked to let go meanwhile go. */
+void world_enter(World *w);
+void world_leave(World *w);
+
+/* Takes nodes out of their binding stacks without a word to them; a
+ * stack whose top changed tells the new top at the next tick
+ * (bindable.c). gone: by node id. */
+void bindable_forget(World *w, const bool *gone);
+/* The tops that stacks are to tell (tell_top): isBound TRUE now. */
+void bindable_tell_tops(World *w);
 
 /* The event name of a route end: x_changed / set_x for exposedFields. */
 void event_name(const FieldDef *f, bool as_out, char *buf, size_t n);

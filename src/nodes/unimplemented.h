@@ -29,8 +29,9 @@ typedef struct {
 
 /* Warns in d of the types of s->nodes[first ..] (PROTO definitions
  * excepted: only what the world holds) with something missing in one of
- * the parts `uses` (MISSING_*) and not warned of yet, at each one's first
- * statement in s's file, in file order. */
+ * the parts `uses` (MISSING_*) and not warned of yet, each at the first
+ * statement that makes one (in the file it was read from: s's own, or
+ * one it absorbed), in file order. */
 void unimplemented_warn(Unimplemented *u, const Scene *s, size_t first, unsigned uses, DiagList *d);
 
 #endif
