@@ -396,24 +396,46 @@ static void test_externproto(void **state)
     assert_non_null(strstr(w->message, "EXTERNPROTO E3 has no usable definition"));
     parsed_free(&p);
 
-    /* a file that holds only an EXTERNPROTO that resolves to nothing: the
+    /* a fragment that names an EXTERNPROTO that resolves to nothing: the
      * warning says so (not that the URL list is empty) */
     f = fopen(lib, "w");
     fputs(HDR "EXTERNPROTO Nowhere [ field SFFloat h ] \"absent.wrl\"\n", f);
     fclose(f);
     f = fopen(world, "w");
-    fputs(HDR "EXTERNPROTO E4 [ field SFFloat h ] \"lib.wrl\"\nShape { geometry E4 {} }\n", f);
+    fputs(HDR "EXTERNPROTO E4 [ field SFFloat h ] \"lib.wrl#Nowhere\"\nShape { geometry E4 {} }\n", f);
     fclose(f);
     registry_init(&p.reg);
     diag_init(&p.diags);
     assert_true(catalog_register(&p.reg, &p.diags));
     p.scene = vrml_parse_file(&p.reg, world, &p.diags);
     assert_non_null(p.scene);
-    w = first_diag(&p, DIAG_WARNING);
-    assert_non_null(w);
+    /* lib.wrl's own warning (the file is part of the world), then E4's */
+    assert_int_equal(p.diags.warnings, 2);
+    assert_non_null(strstr(p.diags.items[0].file, "lib.wrl"));
+    assert_non_null(strstr(p.diags.items[0].message, "EXTERNPROTO Nowhere has no usable definition"));
+    w = &p.diags.items[1];
     if (!strstr(w->message, "holds EXTERNPROTO Nowhere, which has no usable definition itself"))
         fprintf(stderr, "%s\n", w->message);
     assert_non_null(strstr(w->message, "holds EXTERNPROTO Nowhere, which has no usable definition itself"));
+    parsed_free(&p);
+
+    /* 4.9.3: without a fragment, the file's first PROTO, EXTERNPROTOs
+     * excluded */
+    f = fopen(lib, "w");
+    fputs(HDR "EXTERNPROTO Nowhere [ field SFFloat h ] \"absent.wrl\"\n"
+              "PROTO Real [ field SFFloat h 5 ] { Cylinder { height IS h } }\n", f);
+    fclose(f);
+    f = fopen(world, "w");
+    fputs(HDR "EXTERNPROTO E5 [ field SFFloat h ] \"lib.wrl\"\nShape { geometry E5 {} }\n", f);
+    fclose(f);
+    registry_init(&p.reg);
+    diag_init(&p.diags);
+    assert_true(catalog_register(&p.reg, &p.diags));
+    p.scene = vrml_parse_file(&p.reg, world, &p.diags);
+    assert_non_null(p.scene);
+    Node *e5 = field_of(top_node(p.scene, 0), "geometry")->u.node;
+    assert_non_null(e5->instance);
+    assert_true(field_of(e5->instance->roots[0], "height")->u.f == 5.0f);
     parsed_free(&p);
     unlink(lib);
     unlink(world);
@@ -453,6 +475,149 @@ static void test_gzip_input(void **state)
     assert_null(p.scene);
     parsed_free(&p);
     unlink(path);
+    /* bytes in memory (a loader's data) are inflated too, gzip members one
+     * after the other (RFC 1952 2.2) */
+    const char *parts[2] = { HDR "Transform { translation 1 2 3 }\n", "Transform { translation 7 8 9 }\n" };
+    unsigned char packed[1024];
+    size_t used = 0;
+    for (int k = 0; k < 2; k++) {
+        z_stream z = { 0 };
+        assert_int_equal(deflateInit2(&z, 6, Z_DEFLATED, 16 + MAX_WBITS, 8, Z_DEFAULT_STRATEGY), Z_OK);
+        z.next_in = (Bytef *)parts[k];
+        z.avail_in = (uInt)strlen(parts[k]);
+        z.next_out = packed + used;
+        z.avail_out = (uInt)(sizeof packed - used);
+        assert_int_equal(deflate(&z, Z_FINISH), Z_STREAM_END);
+        used = sizeof packed - z.avail_out;
+        deflateEnd(&z);
+    }
+    registry_init(&p.reg);
+    diag_init(&p.diags);
+    assert_true(catalog_register(&p.reg, &p.diags));
+    p.scene = vrml_parse_memory(&p.reg, "packed.wrl", (const char *)packed, used, &p.diags);
+    assert_non_null(p.scene);
+    assert_true(field_of(top_node(p.scene, 1), "translation")->u.v[2] == 9.0f);
+    parsed_free(&p);
+    registry_init(&p.reg);
+    diag_init(&p.diags);
+    assert_true(catalog_register(&p.reg, &p.diags));
+    p.scene = vrml_parse_memory(&p.reg, "cut.wrl", (const char *)packed, used - 30, &p.diags);
+    assert_null(p.scene);
+    parsed_free(&p);
+}
+
+/* Writes text to dir/name. */
+static void write_file(const char *dir, const char *name, const char *text)
+{
+    char path[400];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(text, f);
+    fclose(f);
+}
+
+static Scene *parse_at(Parsed *p, const char *dir, const char *name)
+{
+    char path[400];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    registry_init(&p->reg);
+    diag_init(&p->diags);
+    assert_true(catalog_register(&p->reg, &p->diags));
+    p->scene = vrml_parse_file(&p->reg, path, &p->diags);
+    return p->scene;
+}
+
+static void remove_files(const char *dir)
+{
+    char cmd[300];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    assert_int_equal(system(cmd), 0);
+}
+
+/* A file's EXTERNPROTOs naming it again, under other spellings of its
+ * path (./s.wrl, ././s.wrl...), are loops, not new files; files that name
+ * one library three times each, level after level, read each file once:
+ * neither grows with 3^depth. Past PARSE_MAX_FILES files, a warning. */
+static void test_externproto_files_read_once(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/vrml-once-XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    write_file(dir, "s.wrl", HDR "EXTERNPROTO A1 [] \"./s.wrl#Z\"\nEXTERNPROTO A2 [] \"./s.wrl#Z\"\n"
+                              "EXTERNPROTO A3 [] \"./s.wrl#Z\"\nPROTO Z [] { Group {} }\n");
+    Parsed p;
+    assert_non_null(parse_at(&p, dir, "s.wrl"));
+    assert_int_equal(p.diags.warnings, 3);
+    assert_non_null(strstr(p.diags.items[0].message, "already being read (a loop of EXTERNPROTOs)"));
+    parsed_free(&p);
+    /* L0 names L1 three times, L1 names L2 three times, ... L14 holds Z */
+    for (int k = 0; k < 15; k++) {
+        char name[32], text[400];
+        snprintf(name, sizeof name, "L%d.wrl", k);
+        if (k == 14)
+            snprintf(text, sizeof text, HDR "PROTO Z [] { Group {} }\n");
+        else
+            snprintf(text, sizeof text,
+                     HDR "EXTERNPROTO A [] \"L%d.wrl#Z\"\nEXTERNPROTO B [] \"L%d.wrl#Z\"\n"
+                         "EXTERNPROTO C [] \"L%d.wrl#Z\"\nPROTO Z [] { A {} }\nZ {}\n",
+                     k + 1, k + 1, k + 1);
+        write_file(dir, name, text);
+    }
+    assert_non_null(parse_at(&p, dir, "L0.wrl"));
+    assert_int_equal(p.diags.count, 0);
+    assert_int_equal(p.scene->external_count, 14); /* L1 .. L14, once each */
+    parsed_free(&p);
+    /* PARSE_MAX_FILES + 4 files, one EXTERNPROTO each */
+    char *text = malloc(64 * (PARSE_MAX_FILES + 4) + 64);
+    assert_non_null(text);
+    size_t len = (size_t)sprintf(text, HDR);
+    for (int k = 0; k < PARSE_MAX_FILES + 4; k++) {
+        char name[32];
+        snprintf(name, sizeof name, "f%d.wrl", k);
+        write_file(dir, name, HDR "PROTO Z [] { Group {} }\n");
+        len += (size_t)sprintf(text + len, "EXTERNPROTO E%d [] \"f%d.wrl\"\n", k, k);
+    }
+    write_file(dir, "many.wrl", text);
+    free(text);
+    assert_non_null(parse_at(&p, dir, "many.wrl"));
+    assert_int_equal(p.scene->external_count, PARSE_MAX_FILES);
+    assert_int_equal(p.diags.warnings, 4);
+    assert_non_null(strstr(p.diags.items[0].message, "read more than 256 files"));
+    parsed_free(&p);
+    remove_files(dir);
+}
+
+/* A path as given is a file name: '#' and ':' in it are not a fragment
+ * and a scheme. */
+static void test_file_name_taken_as_given(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/vrml-name-XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    write_file(dir, "a#b.wrl", HDR "Group {}\n");
+    write_file(dir, "ab:c.wrl", HDR "Group {}\n");
+    Parsed p;
+    assert_non_null(parse_at(&p, dir, "a#b.wrl"));
+    parsed_free(&p);
+    assert_non_null(parse_at(&p, dir, "ab:c.wrl"));
+    parsed_free(&p);
+    remove_files(dir);
+}
+
+/* 4.8: node type names are unique in a file; a PROTO body has its own
+ * (4.8.3). */
+static void test_proto_names_unique(void **state)
+{
+    (void)state;
+    expect_error(HDR "PROTO A [] { Group {} }\nPROTO A [] { Shape {} }\n", 3, "defined already, on line 2");
+    expect_error(HDR "PROTO Group [] { Shape {} }\n", 2, "Group is a built-in node type");
+    expect_error(HDR "EXTERNPROTO Box [] \"x.wrl\"\n", 2, "Box is a built-in node type");
+    expect_error(HDR "PROTO A [] { Group {} }\nEXTERNPROTO A [] \"x.wrl\"\n", 3, "defined already");
+    Parsed p;
+    parsed_text(&p, HDR "PROTO A [] { Group {} }\nPROTO B [] { PROTO A [] { Shape {} } A {} }\nB {}\n");
+    assert_non_null(p.scene);
+    parsed_free(&p);
 }
 
 /* The catalogue's defaults, parsed: spot checks against nodesRef.md. */
@@ -511,6 +676,9 @@ int main(void)
         cmocka_unit_test(test_nesting_bound),
         cmocka_unit_test(test_script),
         cmocka_unit_test(test_externproto),
+        cmocka_unit_test(test_externproto_files_read_once),
+        cmocka_unit_test(test_file_name_taken_as_given),
+        cmocka_unit_test(test_proto_names_unique),
         cmocka_unit_test(test_gzip_input),
         cmocka_unit_test(test_catalogue_defaults),
     };

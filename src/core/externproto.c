@@ -4,16 +4,21 @@
  * or the file's first PROTO without a fragment, 4.9.3). */
 #include "parser_internal.h"
 
+#include "alloc.h"
 #include "resource.h"
 
 #include <stdlib.h>
 #include <string.h>
 
+/* 4.9.3: the file's first PROTO, EXTERNPROTOs excluded; or the one named
+ * by the fragment (an EXTERNPROTO of that name stands for its own). */
 static ProtoDef *first_proto(const Scene *s, const char *name)
 {
     for (size_t k = 0; k < s->statements.count; k++) {
         const Statement *st = &s->statements.items[k];
-        if (st->kind == ST_PROTO && (!name || strcmp(st->u.proto->type->name, name) == 0))
+        if (st->kind != ST_PROTO)
+            continue;
+        if (name ? strcmp(st->u.proto->type->name, name) == 0 : !st->u.proto->external)
             return st->u.proto;
     }
     return NULL;
@@ -66,24 +71,50 @@ static bool adopt(Parser *P, ProtoDef *p, ProtoDef *impl, int line, int col)
     return true;
 }
 
-static bool in_chain(const LoadChain *c, const char *path)
+/* url without its "./" steps (a/./b, ./a): one file, one key. NULL when
+ * out of memory. */
+static char *file_key(const char *url)
 {
-    for (; c; c = c->parent)
-        if (strcmp(c->path, path) == 0)
+    char *k = str_dup(url);
+    if (!k)
+        return NULL;
+    char *w = k;
+    for (const char *r = url; *r;) {
+        bool step_start = r == url || r[-1] == '/';
+        if (step_start && r[0] == '.' && r[1] == '/') {
+            r += 2;
+            continue;
+        }
+        *w++ = *r++;
+    }
+    *w = '\0';
+    return k;
+}
+
+static bool in_chain(const LoadChain *c, const char *key)
+{
+    for (; c; c = c->parent) {
+        char *other = file_key(c->path);
+        bool same = other && strcmp(other, key) == 0;
+        free(other);
+        if (same)
             return true;
+    }
     return false;
 }
 
-/* Tries one loaded file. Returns the PROTO or NULL with a reason. */
-static ProtoDef *load_file(Parser *P, const Resource *res, char *why, size_t n)
+/* The file's scene, read once for the world; NULL with why. */
+static Scene *read_file(Parser *P, const Resource *res, const char *key, char *why, size_t n)
 {
-    const char *path = res->url, *fragment = res->fragment;
-    if (in_chain(P->chain, path)) {
-        snprintf(why, n, "'%s' is already being read (a loop of EXTERNPROTOs)", path);
-        return NULL;
-    }
-    if (P->chain && P->chain->depth + 1 >= PARSE_MAX_FILE_DEPTH) {
-        snprintf(why, n, "EXTERNPROTO files nest more than %d deep", PARSE_MAX_FILE_DEPTH);
+    LoadedFiles *files = P->chain->files;
+    for (size_t k = 0; k < files->count; k++)
+        if (strcmp(files->items[k].url, key) == 0) {
+            if (!files->items[k].scene)
+                snprintf(why, n, "%s", files->items[k].why);
+            return files->items[k].scene;
+        }
+    if (files->count >= PARSE_MAX_FILES) {
+        snprintf(why, n, "the world's EXTERNPROTOs read more than %d files", PARSE_MAX_FILES);
         return NULL;
     }
     DiagList sub;
@@ -97,16 +128,50 @@ static ProtoDef *load_file(Parser *P, const Resource *res, char *why, size_t n)
         if (d)
             snprintf(why, n, "%s:%d:%d: %s", d->file, d->line, d->col, d->message);
         else
-            snprintf(why, n, "'%s' could not be read", path);
-        diag_free(&sub);
-        return NULL;
+            snprintf(why, n, "'%s' could not be read", res->url);
+    } else {
+        /* the file is part of the world: its warnings are the world's,
+         * under its own name (once: the file is read once) */
+        for (size_t k = 0; k < sub.count; k++) {
+            const Diag *d = &sub.items[k];
+            diag_add(P->diags, d->severity, d->file, d->line, d->col, "%s", d->message);
+        }
     }
     diag_free(&sub);
-    if (!scene_adopt_external(P->scene, s)) {
+    if (s && !scene_adopt_external(files->world, s)) {
         scene_free(s);
+        s = NULL;
+        snprintf(why, n, "out of memory");
+    }
+    LoadedFile f = { str_dup(key), s, s ? NULL : str_dup(why) };
+    if (!f.url || (!s && !f.why) || !GROW(files->items, files->cap, files->count + 1, 8)) {
+        free(f.url);
+        free(f.why);
+        return s; /* not kept: read again when named again */
+    }
+    files->items[files->count++] = f;
+    return s;
+}
+
+/* Tries one loaded file. Returns the PROTO or NULL with a reason. */
+static ProtoDef *load_file(Parser *P, const Resource *res, char *why, size_t n)
+{
+    const char *path = res->url, *fragment = res->fragment;
+    char *key = file_key(path);
+    if (!key) {
         snprintf(why, n, "out of memory");
         return NULL;
     }
+    Scene *s = NULL;
+    if (in_chain(P->chain, key))
+        snprintf(why, n, "'%s' is already being read (a loop of EXTERNPROTOs)", path);
+    else if (P->chain->depth + 1 >= PARSE_MAX_FILE_DEPTH)
+        snprintf(why, n, "EXTERNPROTO files nest more than %d deep", PARSE_MAX_FILE_DEPTH);
+    else
+        s = read_file(P, res, key, why, n);
+    free(key);
+    if (!s)
+        return NULL;
     ProtoDef *impl = first_proto(s, fragment);
     if (!impl)
         snprintf(why, n, fragment ? "'%s' has no PROTO %s" : "'%s' has no PROTO%s", path, fragment ? fragment : "");
@@ -124,9 +189,11 @@ bool externproto_resolve(Parser *P, ProtoDef *p, int line, int col)
             ProtoDef *found = NULL;
             for (const ProtoScope *s = P->protos; s && !found; s = s->parent)
                 found = name_map_get(&s->names, url + 1);
-            impl = found && !found->external ? found : NULL;
-            if (!impl)
+            impl = found && found->external ? found->impl : found; /* an EXTERNPROTO stands for its own */
+            if (!found)
                 snprintf(why, sizeof why, "no PROTO %s is declared before it", url + 1);
+            else if (!impl)
+                snprintf(why, sizeof why, "EXTERNPROTO %s has no usable definition itself", url + 1);
         } else {
             Resource res;
             if (loader_load(P->loader, P->lx.file, url, &res, why, sizeof why)) {

@@ -127,6 +127,18 @@ static ProtoDef *parse_proto_head(Parser *P, const Token *kw, bool external)
     snprintf(expected, sizeof expected, "a%s %s name", external ? "n" : "", what);
     if (!expect_id(P, &nt, expected))
         return NULL;
+    /* 4.8: node type names are unique; PROTOs nested in a PROTO body are
+     * that body's own (4.8.3) */
+    const ProtoDef *before = name_map_get(&P->protos->names, nt.text);
+    if (before || registry_find(P->reg, nt.text)) {
+        if (before)
+            parse_error(P, nt.line, nt.col, "%s %s: a node type of that name is defined already, on line %d "
+                        "(spec 4.8: node type names are unique)", what, nt.text, before->line);
+        else
+            parse_error(P, nt.line, nt.col, "%s %s: %s is a built-in node type (spec 4.8: node type names are "
+                        "unique)", what, nt.text, nt.text);
+        return NULL;
+    }
     NodeType *t = node_type_new(nt.text, NK_ANY);
     if (!t || !scene_adopt_type(P->scene, t)) {
         node_type_free(t);

@@ -9,11 +9,21 @@
 static bool script_add_value(Node *n)
 {
     NodeType *t = (NodeType *)n->type;
+    const FieldDef *f = &t->fields[t->field_count - 1];
     Value *v = realloc(n->values, (size_t)t->field_count * sizeof *v);
-    if (!v)
+    if (!v) {
+        /* the field goes again, so that the node's values and its type's
+         * fields stay one for one */
+        t->field_count--;
+        free(t->fields[t->field_count].name);
+        value_free(&t->fields[t->field_count].default_value);
+        for (int k = 0; k < WF_COUNT; k++)
+            if (t->well_known[k] == t->field_count)
+                t->well_known[k] = -1;
         return false;
+    }
     n->values = v;
-    return value_copy(&v[t->field_count - 1], &t->fields[t->field_count - 1].default_value);
+    return value_copy(&v[t->field_count - 1], &f->default_value); /* empty when it fails */
 }
 
 /* 6.40: a Script body adds eventIn, eventOut and field declarations;

@@ -290,7 +290,8 @@ static Scene *parse_source(const Registry *reg, const Loader *loader, const char
         scene_free(scene);
         return NULL;
     }
-    LoadChain chain = { name, parent, parent ? parent->depth + 1 : 0 };
+    LoadedFiles files = { scene, NULL, 0, 0 }; /* the world's, when this is it */
+    LoadChain chain = { name, parent, parent ? parent->depth + 1 : 0, parent ? parent->files : &files };
     NameMap defs;
     ProtoScope protos = { .parent = NULL };
     name_map_init(&defs);
@@ -310,6 +311,11 @@ static Scene *parse_source(const Registry *reg, const Loader *loader, const char
     name_map_free(&defs);
     name_map_free(&protos.names);
     lex_free(&P.lx);
+    for (size_t k = 0; k < files.count; k++) {
+        free(files.items[k].url);
+        free(files.items[k].why);
+    }
+    free(files.items);
     if (!ok) {
         scene_free(scene);
         return NULL;
@@ -365,7 +371,16 @@ Scene *vrml_parse_text(const Registry *reg, const char *name, const char *data, 
 
 Scene *vrml_parse_file(const Registry *reg, const char *path, DiagList *diags)
 {
-    return vrml_parse(reg, path, NULL, diags);
+    /* a path as given on a command line: '#' and ':' are part of the
+     * name, not a fragment or a scheme */
+    Resource res = { .url = str_dup(path), .path = str_dup(path) };
+    Scene *s = NULL;
+    if (res.url && res.path)
+        s = parse_resource_chained(reg, &loader_local, &res, diags, NULL, 0);
+    else
+        diag_add(diags, DIAG_ERROR, path, 1, 1, "out of memory");
+    resource_free(&res);
+    return s;
 }
 
 Scene *vrml_parse_memory(const Registry *reg, const char *name, const char *data, size_t size, DiagList *diags)

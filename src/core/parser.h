@@ -15,6 +15,7 @@
 #define PARSE_MAX_NESTING 200        /* nodes, values and PROTOs inside each other,
                                         through every EXTERNPROTO file */
 #define PARSE_MAX_FILE_DEPTH 16      /* EXTERNPROTO files loading others */
+#define PARSE_MAX_FILES 256          /* files read for EXTERNPROTOs, a world */
 #define PARSE_MAX_INPUT (1LL << 31)  /* bytes of (decompressed) input */
 
 /* How a world is read: the loader of every URL it names, the world's own
@@ -31,7 +32,8 @@ Scene *vrml_parse(const Registry *reg, const char *url, const ParseOptions *opt,
  * that name). */
 Scene *vrml_parse_text(const Registry *reg, const char *name, const char *data, size_t size,
                        const ParseOptions *opt, DiagList *diags);
-/* The same with local files. */
+/* The file at path, taken as it is ('#' and ':' are part of the name),
+ * its URLs found as local files. */
 Scene *vrml_parse_file(const Registry *reg, const char *path, DiagList *diags);
 Scene *vrml_parse_memory(const Registry *reg, const char *name, const char *data, size_t size, DiagList *diags);
 

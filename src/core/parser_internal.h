@@ -16,11 +16,28 @@ typedef struct ProtoScope {
     struct ProtoScope *parent;
 } ProtoScope;
 
+/* The files read for a world's EXTERNPROTOs, each once (4.9: many
+ * EXTERNPROTOs name one library), up to PARSE_MAX_FILES: by URL with "./"
+ * steps taken out; the scene read, or why there is none. The scenes
+ * belong to the world's scene (its externals), which outlives them all. */
+typedef struct {
+    char *url;
+    Scene *scene;           /* NULL: not readable */
+    char *why;
+} LoadedFile;
+
+typedef struct {
+    Scene *world;
+    LoadedFile *items;
+    size_t count, cap;
+} LoadedFiles;
+
 /* The files being read, innermost first, to stop EXTERNPROTO loops. */
 typedef struct LoadChain {
     const char *path;
     const struct LoadChain *parent;
     int depth;
+    LoadedFiles *files;     /* the world's, shared down the chain */
 } LoadChain;
 
 typedef struct {

@@ -1,6 +1,7 @@
 /* Sources of world bytes, and the local-file loader. zlib's gzread reads
  * plain files transparently and decompresses gzip ones, deciding by the
- * magic bytes. */
+ * magic bytes; memory sources that start with them are inflated the same
+ * way (a file fetched over the network arrives as bytes). */
 #include "resource.h"
 #include "alloc.h"
 
@@ -14,6 +15,9 @@ struct Source {
     gzFile gz;          /* file sources */
     const char *data;   /* memory sources */
     size_t size, pos;
+    bool inflating;     /* data is gzip: z inflates it */
+    bool ended;         /* the last gzip member ended */
+    z_stream z;
 };
 
 Source *source_open_file(const char *path, char *err, size_t errn)
@@ -34,14 +38,65 @@ Source *source_open_file(const char *path, char *err, size_t errn)
     return s;
 }
 
+static bool is_gzip(const char *data, size_t size)
+{
+    return size >= 2 && (unsigned char)data[0] == 0x1f && (unsigned char)data[1] == 0x8b;
+}
+
 Source *source_open_memory(const char *data, size_t size)
 {
     Source *s = calloc(1, sizeof *s);
-    if (s) {
-        s->data = data;
-        s->size = size;
+    if (!s)
+        return NULL;
+    s->data = data;
+    s->size = size;
+    if (is_gzip(data, size)) {
+        /* 16 + MAX_WBITS: a gzip header and trailer around deflate data */
+        if (inflateInit2(&s->z, 16 + MAX_WBITS) != Z_OK) {
+            free(s);
+            return NULL;
+        }
+        s->inflating = true;
+        s->z.next_in = (Bytef *)data;
+        s->z.avail_in = 0;
     }
     return s;
+}
+
+/* Inflates up to n bytes into dst; members follow each other (RFC 1952
+ * 2.2), as gzread reads them. */
+static size_t inflate_read(Source *s, char *dst, size_t n, bool *failed)
+{
+    if (n > (1u << 30))
+        n = 1u << 30;
+    s->z.next_out = (Bytef *)dst;
+    s->z.avail_out = (uInt)n;
+    while (s->z.avail_out && !s->ended) {
+        if (!s->z.avail_in) {
+            size_t left = s->size - s->pos, chunk = left < (1u << 30) ? left : (1u << 30);
+            if (!chunk) {
+                *failed = true; /* the stream stops before its end */
+                break;
+            }
+            s->z.next_in = (Bytef *)(s->data + s->pos);
+            s->z.avail_in = (uInt)chunk;
+            s->pos += chunk;
+        }
+        int rc = inflate(&s->z, Z_NO_FLUSH);
+        if (rc == Z_STREAM_END) {
+            /* on from the byte after this member */
+            s->pos = (size_t)((const char *)s->z.next_in - s->data);
+            s->z.avail_in = 0;
+            if (is_gzip(s->data + s->pos, s->size - s->pos))
+                inflateReset(&s->z);
+            else
+                s->ended = true; /* what follows the last member is ignored */
+        } else if (rc != Z_OK && !(rc == Z_BUF_ERROR && s->z.avail_in == 0)) {
+            *failed = true;
+            break;
+        }
+    }
+    return n - s->z.avail_out;
 }
 
 void source_close(Source *s)
@@ -50,12 +105,16 @@ void source_close(Source *s)
         return;
     if (s->gz)
         gzclose(s->gz);
+    if (s->inflating)
+        inflateEnd(&s->z);
     free(s);
 }
 
 size_t source_read(void *source, char *dst, size_t n, bool *failed)
 {
     Source *s = source;
+    if (s->inflating)
+        return inflate_read(s, dst, n, failed);
     if (!s->gz) {
         size_t k = s->size - s->pos < n ? s->size - s->pos : n;
         memcpy(dst, s->data + s->pos, k);

@@ -96,7 +96,9 @@ void scene_free(Scene *s)
         node_type_free(s->types[k]);
     for (size_t k = 0; k < s->route_count; k++)
         free(s->routes[k]);
-    for (size_t k = 0; k < s->external_count; k++)
+    /* a file read for EXTERNPROTOs comes after the files it read itself,
+     * whose types its nodes use: the last first */
+    for (size_t k = s->external_count; k-- > 0;)
         scene_free(s->externals[k]);
     statements_free(&s->statements);
     free(s->nodes);
@@ -248,6 +250,10 @@ static void move_all(void ***to, size_t *count, void **from, size_t n)
 bool scene_absorb(Scene *into, Scene *from, Value *roots)
 {
     value_init(roots, VT_MFNode);
+    if (from->registry != into->registry) { /* node types would not be one */
+        scene_free(from);
+        return false;
+    }
     size_t nroots = 0;
     for (size_t k = 0; k < from->statements.count; k++)
         nroots += from->statements.items[k].kind == ST_NODE;

@@ -122,8 +122,8 @@ void scene_free(Scene *s);
  * scene_absorb moves every node, route, type, PROTO and external scene of
  * `from` (a file or string parsed on its own) into `into`, renumbered
  * after into's (ids and serials), and frees `from`; its top-level nodes,
- * in order, go to *roots (MFNode). False when out of memory: into is as it
- * was, from freed. A World then adopts them (world_adopt). */
+ * in order, go to *roots (MFNode). False when out of memory, or when from
+ * was read with another registry: into is as it was, from freed. A World then adopts them (world_adopt). */
 bool scene_absorb(Scene *into, Scene *from, Value *roots);
 /* The file node n was read from: s->url, or an absorbed file's (for
  * diagnostics at n's line and for URLs relative to it, 4.5.3). A PROTO
