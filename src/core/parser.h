@@ -16,7 +16,9 @@
                                         through every EXTERNPROTO file */
 #define PARSE_MAX_FILE_DEPTH 16      /* EXTERNPROTO files loading others */
 #define PARSE_MAX_FILES 256          /* files read for EXTERNPROTOs, a world */
+#ifndef PARSE_MAX_INPUT                /* the fuzz build sets less */
 #define PARSE_MAX_INPUT (1LL << 31)  /* bytes of (decompressed) input */
+#endif
 
 /* How a world is read: the loader of every URL it names, the world's own
  * included (NULL: loader_local, plain paths and file: URLs). */

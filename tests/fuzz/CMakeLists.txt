@@ -31,12 +31,14 @@ set(VRML_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined
 
 # A tenth of the expansion bound: an exploding PROTO then fails in well
 # under libFuzzer's 10 s timeout, even twice (the round trip) under ASan.
+# Input is bounded to 8 MiB once inflated: a 64 KB gzip input (memory
+# sources are inflated) could otherwise make 64 MB of world.
 # fuzzing time, plus loading the seeds and libFuzzer's own shutdown
 math(EXPR VRML_FUZZ_TEST_TIMEOUT "${VRML_FUZZ_SECONDS} + 120")
 foreach(target fuzz_parser fuzz_world)
   add_executable(${target} ${target}.c ${VRML_FUZZ_LIB_SOURCES})
   target_compile_options(${target} PRIVATE ${VRML_FUZZ_FLAGS})
-  target_compile_definitions(${target} PRIVATE SCENE_MAX_EXPANDED_NODES=100000)
+  target_compile_definitions(${target} PRIVATE SCENE_MAX_EXPANDED_NODES=100000 "PARSE_MAX_INPUT=(8LL << 20)")
   target_link_options(${target} PRIVATE ${VRML_FUZZ_FLAGS})
   target_link_libraries(${target} PRIVATE ZLIB::ZLIB m)
   add_test(NAME ${target}_${VRML_FUZZ_SECONDS}s
