@@ -588,6 +588,40 @@ static void test_externproto_files_read_once(void **state)
     remove_files(dir);
 }
 
+/* ".//D/abs/lib.wrl" from a world in the current folder is D/abs/lib.wrl
+ * under it, not the absolute /D/abs/lib.wrl: two files, read apart. */
+static void test_externproto_file_keys_apart(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/vrml-key-XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    char cmd[200], nested[200], text[600];
+    snprintf(cmd, sizeof cmd, "mkdir -p '%s/abs' '%s/%s/abs'", dir, dir, dir + 1);
+    assert_int_equal(system(cmd), 0);
+    write_file(dir, "abs/lib.wrl", HDR "PROTO P [ field SFFloat a 1 ] { Group {} }\n");
+    snprintf(nested, sizeof nested, "%s/abs/lib.wrl", dir + 1);
+    write_file(dir, nested, HDR "PROTO P [ field SFFloat b 1 ] { Group {} }\n");
+    snprintf(text, sizeof text,
+             HDR "EXTERNPROTO A [ field SFFloat a ] \"%s/abs/lib.wrl\"\n"
+                 "EXTERNPROTO B [ field SFFloat b ] \".//%s/abs/lib.wrl\"\n",
+             dir, dir + 1);
+    write_file(dir, "main.wrl", text);
+    char here[400];
+    assert_non_null(getcwd(here, sizeof here));
+    assert_int_equal(chdir(dir), 0);
+    Parsed p;
+    registry_init(&p.reg);
+    diag_init(&p.diags);
+    assert_true(catalog_register(&p.reg, &p.diags));
+    p.scene = vrml_parse_file(&p.reg, "main.wrl", &p.diags);
+    assert_int_equal(chdir(here), 0);
+    assert_non_null(p.scene);
+    diag_print(&p.diags, stderr);
+    assert_int_equal(p.diags.count, 0);
+    parsed_free(&p);
+    remove_files(dir);
+}
+
 /* A path as given is a file name: '#' and ':' in it are not a fragment
  * and a scheme. */
 static void test_file_name_taken_as_given(void **state)
@@ -677,6 +711,7 @@ int main(void)
         cmocka_unit_test(test_script),
         cmocka_unit_test(test_externproto),
         cmocka_unit_test(test_externproto_files_read_once),
+        cmocka_unit_test(test_externproto_file_keys_apart),
         cmocka_unit_test(test_file_name_taken_as_given),
         cmocka_unit_test(test_proto_names_unique),
         cmocka_unit_test(test_gzip_input),

@@ -112,6 +112,7 @@ static void test_bound_node_released(void **state)
     world_tick(r.w); /* V2 on top, V1 under it */
     world_release(r.w, roots.u.mf.data, roots.u.mf.count);
     value_free(&roots);
+    world_tick(r.w); /* 1 again: V1 may not send TRUE yet */
     sim_clock_set(&r.clock, 2.0);
     world_tick(r.w);
     assert_string_equal(trace_text(&r), "0.000000 V1.isBound L.set_on TRUE\n"
@@ -182,6 +183,7 @@ static bool releaser_event_in(World *w, Node *n, int field, const Value *v)
 {
     (void)n, (void)field, (void)v;
     world_release(w, release.u.mf.data, release.u.mf.count);
+    value_free(&release); /* asked once; the world keeps the list */
     return true;
 }
 
@@ -212,7 +214,6 @@ static void test_release_inside_a_cascade(void **state)
     world_tick(r.w);
     assert_string_equal(trace_text(&r), "1.000000 T.isActive S.go TRUE\n"
                                         "1.000000 T.fraction_changed L.set_intensity 0.25\n");
-    value_free(&release);
     stop(&r);
 }
 
@@ -278,6 +279,60 @@ static void test_adopted_not_bound_at_start(void **state)
     stop(&r);
 }
 
+/* A release asked for by a cascade that world_bind starts outside a tick
+ * waits until world_bind is done with the nodes it tells: V2 is bound,
+ * V1's FALSE makes S let V2 go, and V1 is bound again at the next tick. */
+static void test_release_from_a_binding(void **state)
+{
+    (void)state;
+    Run r;
+    start(&r, "#VRML V2.0 utf8\nDEF V1 Viewpoint {}\nDEF S Script { eventIn SFBool go }\n"
+              "ROUTE V1.isBound TO S.go\n");
+    ((NodeType *)world_find(r.w, "S")->type)->behaviour = &releaser;
+    Value roots;
+    absorb(&r, "#VRML V2.0 utf8\nDEF V2 Viewpoint {}\n", &roots);
+    Node *v2 = world_find(r.w, "V2");
+    sim_clock_set(&r.clock, 0.0);
+    world_tick(r.w); /* V1 bound: S gets TRUE, with nothing to let go */
+    assert_true(value_copy(&release, &roots));
+    value_free(&roots);
+    sim_clock_set(&r.clock, 1.0);
+    world_tick(r.w);
+    world_bind(r.w, v2, true);
+    assert_null(world_find(r.w, "V2"));
+    assert_ptr_equal(world_bound(r.w, BIND_VIEWPOINT), world_find(r.w, "V1"));
+    sim_clock_set(&r.clock, 2.0);
+    world_tick(r.w);
+    assert_string_equal(trace_text(&r), "0.000000 V1.isBound S.go TRUE\n"
+                                        "1.000000 V1.isBound S.go FALSE\n"
+                                        "2.000000 V1.isBound S.go TRUE\n");
+    stop(&r);
+}
+
+/* An event waiting for a node that goes does not keep what it names: a
+ * removeChildren for the released Group, naming its TimeSensor. */
+static void test_waiting_event_for_a_released_node(void **state)
+{
+    (void)state;
+    Run r;
+    start(&r, "#VRML V2.0 utf8\nDEF L PointLight {}\n");
+    Value roots;
+    absorb(&r, "#VRML V2.0 utf8\nDEF G Group { children DEF T TimeSensor { loop TRUE } }\n", &roots);
+    Node *g = world_find(r.w, "G"), *t = world_find(r.w, "T"), *l = world_find(r.w, "L");
+    assert_true(world_add_route(r.w, t, field(t, "fraction_changed"), l, field(l, "intensity")));
+    Value remove;
+    assert_true(value_copy(&remove, &g->values[F_Group_children]));
+    assert_true(world_send(r.w, g, field(g, "removeChildren"), &remove, 100.0));
+    value_free(&remove);
+    world_release(r.w, roots.u.mf.data, roots.u.mf.count);
+    value_free(&roots);
+    assert_null(world_find(r.w, "T"));
+    sim_clock_set(&r.clock, 1.0);
+    world_tick(r.w);
+    assert_string_equal(trace_text(&r), "");
+    stop(&r);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -288,6 +343,8 @@ int main(void)
         cmocka_unit_test(test_routes_adopted_after_a_release),
         cmocka_unit_test(test_adopted_name_clash),
         cmocka_unit_test(test_adopted_not_bound_at_start),
+        cmocka_unit_test(test_release_from_a_binding),
+        cmocka_unit_test(test_waiting_event_for_a_released_node),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -71,8 +71,9 @@ static bool adopt(Parser *P, ProtoDef *p, ProtoDef *impl, int line, int col)
     return true;
 }
 
-/* url without its "./" steps (a/./b, ./a): one file, one key. NULL when
- * out of memory. */
+/* url without its "./" steps (a/./b, ./a): one file, one key; never two
+ * files ("../" steps stay: through a link they need not cancel). NULL
+ * when out of memory. */
 static char *file_key(const char *url)
 {
     char *k = str_dup(url);
@@ -81,7 +82,9 @@ static char *file_key(const char *url)
     char *w = k;
     for (const char *r = url; *r;) {
         bool step_start = r == url || r[-1] == '/';
-        if (step_start && r[0] == '.' && r[1] == '/') {
+        /* never at the start before another '/': ".//x" is not "/x" */
+        bool makes_absolute = w == k && r[2] == '/';
+        if (step_start && r[0] == '.' && r[1] == '/' && !makes_absolute) {
             r += 2;
             continue;
         }

@@ -135,10 +135,15 @@ Node *scene_new_node(Scene *s, const NodeType *t)
     }
     n->id = (uint32_t)s->node_count;
     n->serial = s->serial;
-    if (!push((void ***)&s->nodes, &s->node_count, &s->node_cap, n)) {
+    /* made after another file came in: the scene's own again */
+    bool own_again = s->file_count && s->files[s->file_count - 1].url;
+    if ((own_again && !GROW(s->files, s->file_cap, s->file_count + 1, 4)) ||
+        !push((void ***)&s->nodes, &s->node_count, &s->node_cap, n)) {
         node_free(n);
         return NULL;
     }
+    if (own_again)
+        s->files[s->file_count++] = (SceneFile){ n->id, NULL };
     return n;
 }
 
@@ -271,8 +276,12 @@ bool scene_absorb(Scene *into, Scene *from, Value *roots)
     uint32_t base = (uint32_t)into->node_count;
     into->files[into->file_count++] = (SceneFile){ base, from->url };
     from->url = NULL;
-    for (size_t k = 0; k < from->file_count; k++) /* what from had absorbed */
-        into->files[into->file_count++] = (SceneFile){ base + from->files[k].first_id, from->files[k].url };
+    for (size_t k = 0; k < from->file_count; k++) { /* what from had absorbed */
+        char *url = from->files[k].url;
+        if (!url && into->files[into->file_count - 1 - k].url) /* from's own again */
+            url = str_dup(into->files[into->file_count - 1 - k].url);
+        into->files[into->file_count++] = (SceneFile){ base + from->files[k].first_id, url };
+    }
     from->file_count = 0;
     for (size_t k = 0; k < from->node_count; k++) {
         Node *n = from->nodes[k];
@@ -318,7 +327,7 @@ const char *scene_node_url(const Scene *s, const Node *n)
         n = n->owner;
     const char *url = s->url;
     for (size_t k = 0; k < s->file_count && s->files[k].first_id <= n->id; k++)
-        url = s->files[k].url;
+        url = s->files[k].url ? s->files[k].url : s->url;
     return url;
 }
 

@@ -93,7 +93,8 @@ typedef struct ProtoDef {
                                              (each ~160 bytes of C stack) */
 
 /* Nodes from another file (scene_absorb): ids from first_id on, up to
- * the next entry's, were read from url. */
+ * the next entry's, were read from url (NULL: made in the scene itself,
+ * after such a file). */
 typedef struct {
     uint32_t first_id;
     char *url;                  /* owned */

@@ -30,7 +30,16 @@ static int stack_index(const BindStack *s, const Node *n)
     return -1;
 }
 
-void world_bind(World *w, Node *n, bool bind)
+static void bind_now(World *w, Node *n, bool bind);
+
+void world_bind(World *w, Node *n, bool on)
+{
+    world_enter(w); /* the nodes told stay until it is done */
+    bind_now(w, n, on);
+    world_leave(w);
+}
+
+static void bind_now(World *w, Node *n, bool bind)
 {
     BindKind kind = bind_kind_of(n);
     if (kind == BIND_KINDS)
@@ -95,8 +104,10 @@ void bindable_forget(World *w, const bool *gone)
         /* 4.6.10: the next node on the stack becomes bound. It is told at
          * the next tick, a timestamp of its own: at this one it may have
          * sent isBound FALSE already (4.10.4) */
-        if (kept && s->nodes[kept - 1] != top)
+        if (kept && s->nodes[kept - 1] != top) {
             s->tell_top = true;
+            s->tell_after = w->epoch;
+        }
     }
 }
 
@@ -104,10 +115,10 @@ void bindable_tell_tops(World *w)
 {
     for (int kind = 0; kind < BIND_KINDS; kind++) {
         BindStack *s = &w->bind[kind];
-        if (s->tell_top && s->count) {
-            s->tell_top = false;
-            send_bound(w, s->nodes[s->count - 1], true);
-        }
+        if (!s->tell_top || w->epoch == s->tell_after)
+            continue; /* at the release's own timestamp it may not send */
         s->tell_top = false;
+        if (s->count)
+            send_bound(w, s->nodes[s->count - 1], true);
     }
 }

@@ -82,6 +82,7 @@ void world_emit(World *w, Node *n, int field, const Value *v)
     FieldRt *f = world_field_rt(w, n, field);
     if (!f || f->out_epoch == w->epoch)
         return; /* 4.10.4: one event per eventOut per timestamp */
+    world_enter(w); /* a release the cascade asks for waits: f is used below */
     f->out_epoch = w->epoch;
     for (size_t k = 0; k < f->nroutes; k++) {
         const Route *r = f->routes[k];
@@ -102,6 +103,7 @@ void world_emit(World *w, Node *n, int field, const Value *v)
     }
     if (!w->in_cascade)
         run_cascade(w); /* a sensor's eventOut starts a cascade of its own */
+    world_leave(w);
 }
 
 void world_set_field(World *w, Node *n, int field, const Value *v)

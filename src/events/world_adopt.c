@@ -51,18 +51,21 @@ bool world_adopt_new(World *w)
     }
     w->adopted_routes = scene->route_count;
     /* behaviours start once every node and route is in: an init may
-     * send events */
-    for (size_t k = first; k < scene->node_count; k++) {
+     * send events (a release it asks for waits) */
+    world_enter(w);
+    bool ok = true;
+    for (size_t k = first; ok && k < scene->node_count; k++) {
         Node *n = scene->nodes[k];
         if (!n || n->is_template || w->rt[k].inited)
             continue;
         const NodeBehaviour *b = n->type->behaviour;
-        if (b && b->init && !b->init(w, n))
-            return false;
-        w->rt[k].inited = true;
+        ok = !b || !b->init || b->init(w, n);
+        w->rt[k].inited = ok;
     }
-    w->adopted_nodes = scene->node_count;
-    return true;
+    if (ok)
+        w->adopted_nodes = scene->node_count;
+    world_leave(w);
+    return ok;
 }
 
 bool world_adopt(World *w)
@@ -133,8 +136,9 @@ static bool hold_all(Work *wk, bool *mark)
 /* The nodes to let go for a request: `gone` (by id) gets the requested
  * nodes and what they hold, but for what something kept still uses: a
  * kept node's fields or PROTO body, the file's top level, an event
- * waiting to be delivered, and the instance of a kept copy (its label
- * and place in the file go through it). */
+ * waiting for a kept node, and the instance of a kept copy (its label and
+ * place in the file go through it). No tick or cascade runs, so no event
+ * is queued (the queue is empty). */
 static bool release_set(World *w, Node *const *nodes, size_t n, bool *gone)
 {
     Scene *s = w->scene;
@@ -158,11 +162,20 @@ static bool release_set(World *w, Node *const *nodes, size_t n, bool *gone)
         if (m && !m->is_template && !gone[k])
             ok = push_held(&wk, kept, m) && (!m->owner || push(&wk, kept, m->owner));
     }
-    for (size_t k = 0; ok && k < w->qcount; k++)
-        ok = push_value(&wk, kept, &w->queue[(w->qhead + k) % w->qcap].value);
-    for (size_t k = 0; ok && k < w->npending; k++)
-        ok = push_value(&wk, kept, &w->pending[k].value);
     ok = ok && hold_all(&wk, kept);
+    /* an event waiting for a node that stays holds what its value names;
+     * one for a node that goes is dropped with it */
+    for (bool more = ok; more && ok;) {
+        more = false;
+        for (size_t k = 0; ok && k < w->npending; k++) {
+            const Pending *p = &w->pending[k];
+            size_t before = wk.count;
+            if (!gone[p->node->id] || kept[p->node->id])
+                ok = push_value(&wk, kept, &p->value);
+            more = more || wk.count > before;
+        }
+        ok = ok && hold_all(&wk, kept);
+    }
     for (size_t k = 0; ok && k < count; k++)
         gone[k] = gone[k] && !kept[k];
     free(wk.items);
@@ -257,6 +270,8 @@ static void release_requested(World *w)
 
 void world_release(World *w, Node *const *nodes, size_t n)
 {
+    if (n == 0)
+        return;
     if (w->busy) {
         /* a behaviour asked, inside a tick or cascade that still uses the
          * nodes: they go when it ends */

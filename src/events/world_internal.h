@@ -52,6 +52,7 @@ typedef struct {
     size_t count, cap;
     bool tell_top;           /* the top came there by a release: it is
                                 told isBound TRUE at the next tick */
+    uint32_t tell_after;     /* ... of a timestamp after this one */
 } BindStack;
 
 struct World {
@@ -112,7 +113,8 @@ void world_leave(World *w);
  * stack whose top changed tells the new top at the next tick
  * (bindable.c). gone: by node id. */
 void bindable_forget(World *w, const bool *gone);
-/* The tops that stacks are to tell (tell_top): isBound TRUE now. */
+/* The tops that stacks are to tell (tell_top): isBound TRUE now, unless
+ * this is still the timestamp of the release (4.10.4). */
 void bindable_tell_tops(World *w);
 
 /* The event name of a route end: x_changed / set_x for exposedFields. */

@@ -63,7 +63,7 @@ void unimplemented_warn(Unimplemented *u, const Scene *s, size_t first, unsigned
     for (size_t k = 0; k < count; k++) {
         const Place *p = &first_of[k];
         u->warned[p->type] = true;
-        const char *url = p->file ? s->files[p->file - 1].url : s->url;
+        const char *url = p->file && s->files[p->file - 1].url ? s->files[p->file - 1].url : s->url;
         diag_add(d, DIAG_WARNING, url, p->at->line, p->at->col, "%s %s", p->node->type->name,
                  node_traits(p->type)->missing);
     }

@@ -72,9 +72,9 @@ static bool from_file(const unsigned char *px, int w, int h, int c, TextureImage
     return true;
 }
 
-/* Halves the image (2x2 box average; an odd last row or column is
- * averaged with itself) until each side is at most max. False when
- * memory runs out. */
+/* Halves the image (2x2 box average; the halves of an odd side round
+ * down, so its last row or column goes) until each side is at most max.
+ * False when memory runs out. */
 static bool fit(TextureImage *t, int max)
 {
     while (max > 0 && (t->width > max || t->height > max)) {

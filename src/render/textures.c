@@ -90,8 +90,10 @@ size_t textures_for(Textures *ts, const Node *t)
                 texture_images_uploaded(ts->images, t);
             return slot;
         }
-        if (!img->rgba)
-            return NO_INDEX; /* cannot be: the pixels go only once uploaded */
+        if (!img->rgba) { /* another renderer's upload: made again next frame */
+            texture_images_forget(ts->images, key);
+            return NO_INDEX;
+        }
         /* changed: made again in its slot, so indices stay */
         glDeleteTextures(1, &g->id);
     } else {
