@@ -229,22 +229,19 @@ void texture_images_update(TextureImages *ti, const Frame *f, DiagList *diags)
     }
 }
 
-const TextureImage *texture_images_get(const TextureImages *ti, const Node *t, uint32_t *signature)
+TextureImage *texture_images_get(TextureImages *ti, const Node *t, uint32_t *signature)
 {
-    const TextureEntry *e = find(ti, node_key(t));
+    TextureEntry *e = find(ti, node_key(t));
     if (!e || !e->ok)
         return NULL;
     *signature = e->signature;
     return &e->image;
 }
 
-void texture_images_uploaded(TextureImages *ti, const Node *t)
+void texture_image_uploaded(TextureImage *img)
 {
-    TextureEntry *e = find(ti, node_key(t));
-    if (e) {
-        free(e->image.rgba);
-        e->image.rgba = NULL;
-    }
+    free(img->rgba);
+    img->rgba = NULL;
 }
 
 void texture_images_forget(TextureImages *ti, uint64_t key)

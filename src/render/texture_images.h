@@ -67,9 +67,10 @@ void texture_images_free(TextureImages *ti);
 void texture_images_update(TextureImages *ti, const Frame *f, DiagList *diags);
 /* The pixels of texture node t as the last update made them, or NULL
  * (not made, or none could be had); *signature: t's change count then. */
-const TextureImage *texture_images_get(const TextureImages *ti, const Node *t, uint32_t *signature);
-/* The GPU has t's pixels: they are freed (what else is known stays). */
-void texture_images_uploaded(TextureImages *ti, const Node *t);
+TextureImage *texture_images_get(TextureImages *ti, const Node *t, uint32_t *signature);
+/* The GPU has the image's pixels: they are freed (what else is known
+ * stays). */
+void texture_image_uploaded(TextureImage *img);
 /* The GPU dropped the texture of node key: the entry goes, and a frame
  * that draws it again makes its pixels again. */
 void texture_images_forget(TextureImages *ti, uint64_t key);

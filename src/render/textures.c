@@ -74,7 +74,7 @@ size_t textures_for(Textures *ts, const Node *t)
     if (!pixel && t->type->standard != STANDARD_ImageTexture)
         return NO_INDEX; /* MovieTexture: the media issue */
     uint32_t signature = 0;
-    const TextureImage *img = ts->images ? texture_images_get(ts->images, t, &signature) : NULL;
+    TextureImage *img = ts->images ? texture_images_get(ts->images, t, &signature) : NULL;
     if (!img)
         return NO_INDEX;
     uint64_t key = node_key(t);
@@ -82,25 +82,18 @@ size_t textures_for(Textures *ts, const Node *t)
     for (size_t k = 0; k < ts->count && slot == NO_INDEX; k++)
         if (ts->items[k].key == key)
             slot = k;
+    if (slot != NO_INDEX && ts->items[slot].signature == signature) {
+        ts->items[slot].last_used = ts->frame;
+        texture_image_uploaded(img); /* made again after the step dropped it idle */
+        return slot;
+    }
+    if (!img->rgba) { /* another renderer took them: made again next frame */
+        texture_images_forget(ts->images, key);
+        return NO_INDEX;
+    }
     if (slot != NO_INDEX) {
-        GpuTexture *g = &ts->items[slot];
-        g->last_used = ts->frame;
-        if (g->signature == signature) {
-            if (img->rgba) /* made again after the step dropped it idle */
-                texture_images_uploaded(ts->images, t);
-            return slot;
-        }
-        if (!img->rgba) { /* another renderer's upload: made again next frame */
-            texture_images_forget(ts->images, key);
-            return NO_INDEX;
-        }
-        /* changed: made again in its slot, so indices stay */
-        glDeleteTextures(1, &g->id);
+        glDeleteTextures(1, &ts->items[slot].id); /* changed: made again in its slot, so indices stay */
     } else {
-        if (!img->rgba) { /* the entry of another renderer's upload */
-            texture_images_forget(ts->images, key);
-            return NO_INDEX;
-        }
         if (!GROW(ts->items, ts->cap, ts->count + 1, 16))
             return NO_INDEX;
         slot = ts->count++;
@@ -113,6 +106,6 @@ size_t textures_for(Textures *ts, const Node *t)
     g->components = img->components;
     g->translucent = img->translucent;
     upload(g, t, img, pixel);
-    texture_images_uploaded(ts->images, t);
+    texture_image_uploaded(img);
     return slot;
 }
