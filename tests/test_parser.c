@@ -378,10 +378,7 @@ static void test_externproto(void **state)
               "EXTERNPROTO E3 [ field SFInt32 h ] \"lib.wrl#Second\"\n"
               "Shape { geometry E1 { s 1 2 3 } }\nShape { geometry E2 {} }\nShape { geometry E3 {} }\n", f);
     fclose(f);
-    registry_init(&p.reg);
-    diag_init(&p.diags);
-    assert_true(catalog_register(&p.reg, &p.diags));
-    p.scene = vrml_parse_file(&p.reg, world, &p.diags);
+    parsed_file(&p, world);
     assert_non_null(p.scene);
     Node *e1 = field_of(top_node(p.scene, 0), "geometry")->u.node;
     assert_true(field_of(e1->instance->roots[0], "size")->u.v[1] == 2.0f);
@@ -404,10 +401,7 @@ static void test_externproto(void **state)
     f = fopen(world, "w");
     fputs(HDR "EXTERNPROTO E4 [ field SFFloat h ] \"lib.wrl#Nowhere\"\nShape { geometry E4 {} }\n", f);
     fclose(f);
-    registry_init(&p.reg);
-    diag_init(&p.diags);
-    assert_true(catalog_register(&p.reg, &p.diags));
-    p.scene = vrml_parse_file(&p.reg, world, &p.diags);
+    parsed_file(&p, world);
     assert_non_null(p.scene);
     /* lib.wrl's own warning (the file is part of the world), then E4's */
     assert_int_equal(p.diags.warnings, 2);
@@ -428,10 +422,7 @@ static void test_externproto(void **state)
     f = fopen(world, "w");
     fputs(HDR "EXTERNPROTO E5 [ field SFFloat h ] \"lib.wrl\"\nShape { geometry E5 {} }\n", f);
     fclose(f);
-    registry_init(&p.reg);
-    diag_init(&p.diags);
-    assert_true(catalog_register(&p.reg, &p.diags));
-    p.scene = vrml_parse_file(&p.reg, world, &p.diags);
+    parsed_file(&p, world);
     assert_non_null(p.scene);
     Node *e5 = field_of(top_node(p.scene, 0), "geometry")->u.node;
     assert_non_null(e5->instance);
@@ -455,10 +446,7 @@ static void test_gzip_input(void **state)
     gzputs(gz, HDR "Transform { translation 4 5 6 }\n");
     gzclose(gz);
     Parsed p;
-    registry_init(&p.reg);
-    diag_init(&p.diags);
-    assert_true(catalog_register(&p.reg, &p.diags));
-    p.scene = vrml_parse_file(&p.reg, path, &p.diags);
+    parsed_file(&p, path);
     assert_non_null(p.scene);
     assert_true(field_of(top_node(p.scene, 0), "translation")->u.v[2] == 6.0f);
     parsed_free(&p);
@@ -468,10 +456,7 @@ static void test_gzip_input(void **state)
     long size = ftell(f);
     fclose(f);
     assert_int_equal(truncate(path, size - 12), 0);
-    registry_init(&p.reg);
-    diag_init(&p.diags);
-    assert_true(catalog_register(&p.reg, &p.diags));
-    p.scene = vrml_parse_file(&p.reg, path, &p.diags);
+    parsed_file(&p, path);
     assert_null(p.scene);
     parsed_free(&p);
     unlink(path);
@@ -491,17 +476,11 @@ static void test_gzip_input(void **state)
         used = sizeof packed - z.avail_out;
         deflateEnd(&z);
     }
-    registry_init(&p.reg);
-    diag_init(&p.diags);
-    assert_true(catalog_register(&p.reg, &p.diags));
-    p.scene = vrml_parse_memory(&p.reg, "packed.wrl", (const char *)packed, used, &p.diags);
+    parsed_bytes(&p, "packed.wrl", (const char *)packed, used);
     assert_non_null(p.scene);
     assert_true(field_of(top_node(p.scene, 1), "translation")->u.v[2] == 9.0f);
     parsed_free(&p);
-    registry_init(&p.reg);
-    diag_init(&p.diags);
-    assert_true(catalog_register(&p.reg, &p.diags));
-    p.scene = vrml_parse_memory(&p.reg, "cut.wrl", (const char *)packed, used - 30, &p.diags);
+    parsed_bytes(&p, "cut.wrl", (const char *)packed, used - 30);
     assert_null(p.scene);
     parsed_free(&p);
 }
@@ -521,10 +500,7 @@ static Scene *parse_at(Parsed *p, const char *dir, const char *name)
 {
     char path[400];
     snprintf(path, sizeof path, "%s/%s", dir, name);
-    registry_init(&p->reg);
-    diag_init(&p->diags);
-    assert_true(catalog_register(&p->reg, &p->diags));
-    p->scene = vrml_parse_file(&p->reg, path, &p->diags);
+    parsed_file(p, path);
     return p->scene;
 }
 
@@ -610,10 +586,7 @@ static void test_externproto_file_keys_apart(void **state)
     assert_non_null(getcwd(here, sizeof here));
     assert_int_equal(chdir(dir), 0);
     Parsed p;
-    registry_init(&p.reg);
-    diag_init(&p.diags);
-    assert_true(catalog_register(&p.reg, &p.diags));
-    p.scene = vrml_parse_file(&p.reg, "main.wrl", &p.diags);
+    parsed_file(&p, "main.wrl");
     assert_int_equal(chdir(here), 0);
     assert_non_null(p.scene);
     diag_print(&p.diags, stderr);

@@ -336,10 +336,7 @@ static void test_image_texture(void **state)
           " coordIndex [ 0 1 2 3 ] } }\n", f);
     fclose(f);
     Parsed p;
-    registry_init(&p.reg);
-    diag_init(&p.diags);
-    assert_true(catalog_register(&p.reg, &p.diags));
-    p.scene = vrml_parse_file(&p.reg, world, &p.diags);
+    parsed_file(&p, world);
     assert_non_null(p.scene);
     renderer_reset(g->r);
     const unsigned char *image = draw_scene(g, p.scene);

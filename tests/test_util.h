@@ -20,12 +20,29 @@ typedef struct {
     Scene *scene;
 } Parsed;
 
-static inline void parsed_text(Parsed *p, const char *text)
+/* The standard catalogue, and no scene yet. */
+static inline void parsed_init(Parsed *p)
 {
     registry_init(&p->reg);
     diag_init(&p->diags);
     assert_true(catalog_register(&p->reg, &p->diags));
-    p->scene = vrml_parse_memory(&p->reg, "t.wrl", text, strlen(text), &p->diags);
+    p->scene = NULL;
+}
+
+/* size bytes in memory, named name (plain or gzip). */
+static inline void parsed_bytes(Parsed *p, const char *name, const char *data, size_t size)
+{
+    parsed_init(p);
+    p->scene = vrml_parse_memory(&p->reg, name, data, size, &p->diags);
+}
+
+static inline void parsed_text(Parsed *p, const char *text) { parsed_bytes(p, "t.wrl", text, strlen(text)); }
+
+/* The file at path. */
+static inline void parsed_file(Parsed *p, const char *path)
+{
+    parsed_init(p);
+    p->scene = vrml_parse_file(&p->reg, path, &p->diags);
 }
 
 static inline void parsed_free(Parsed *p)

@@ -17,29 +17,11 @@
 #include "../../src/events/world.h"
 #include "../../src/nodes/catalog.h"
 #include "../../src/nodes/mesh.h"
+#include "fuzz_registry.h"
 
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
-
-/* Built once per process and only read after (as in fuzz_parser.c). */
-static const Registry *standard_registry(void)
-{
-    static Registry reg;
-    static int ready;
-    if (!ready) {
-        DiagList d;
-        diag_init(&d);
-        registry_init(&reg);
-        if (!catalog_register(&reg, &d)) {
-            diag_print(&d, stderr);
-            abort();
-        }
-        diag_free(&d);
-        ready = 1;
-    }
-    return &reg;
-}
 
 static void mesh_every_geometry(const Scene *s)
 {
