@@ -118,16 +118,16 @@ void world_send_out(World *w, Node *n, int field, const Value *v)
     world_emit(w, n, field, v);
 }
 
-/* Breadth-first: deliveries in the order they were queued. */
+/* Breadth-first: deliveries in the order they were queued. Its callers
+ * hold the world busy (world_enter), so no node goes while it runs. */
 static void run_cascade(World *w)
 {
-    world_enter(w);
     w->in_cascade = true;
     while (w->qcount) {
         Delivery d = w->queue[w->qhead];
         w->qhead = (w->qhead + 1) % w->qcap;
         w->qcount--;
-        FieldRt *f = d.to ? world_field_rt(w, d.to, d.field) : NULL; /* NULL: released */
+        FieldRt *f = world_field_rt(w, d.to, d.field);
         if (f && f->in_epoch != w->epoch) {
             f->in_epoch = w->epoch; /* 4.10.4: one event per eventIn */
             w->delivered++;
@@ -138,7 +138,6 @@ static void run_cascade(World *w)
         value_free(&d.value);
     }
     w->in_cascade = false;
-    world_leave(w);
 }
 
 bool world_send(World *w, Node *n, int field, const Value *v, double t)
