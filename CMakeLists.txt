@@ -54,6 +54,17 @@ add_library(vrml_events STATIC
   src/events/world_adopt.c)
 target_link_libraries(vrml_events PUBLIC vrml_core)
 
+# Script nodes: the ECMAScript engine (Duktape, built from Debian's
+# source) behind js_engine.h, and the Annex C binding above it.
+include(cmake/duktape.cmake)
+add_library(vrml_script STATIC
+  src/script/js_duktape.c
+  src/script/script_browser.c
+  src/script/script_node.c
+  src/script/scripting.c
+  ${VRML_OBJECTS_C})
+target_link_libraries(vrml_script PUBLIC vrml_events vrml_duktape)
+
 add_library(vrml_nodes STATIC
   src/nodes/bindables.c
   src/nodes/catalog.c
@@ -77,7 +88,7 @@ add_library(vrml_nodes STATIC
   src/nodes/scene_walk.c
   src/nodes/time_sensor.c
   src/nodes/triangulate.c)
-target_link_libraries(vrml_nodes PUBLIC vrml_events)
+target_link_libraries(vrml_nodes PUBLIC vrml_events vrml_script)
 
 # The lighting model's CPU reference: pure math, no GL.
 add_library(vrml_render_math STATIC src/render/lighting.c)

@@ -10,7 +10,7 @@ packages=(
   libcurl4-openssl-dev            # URL loading
   libosmesa6-dev libglfw3-dev python3-glad  # rendering: headless and window
   libopenimageio-dev              # image files
-  libmujs-dev                     # ECMAScript for Script nodes
+  duktape-dev                     # ECMAScript for Script nodes (built from its source)
   libfreetype-dev fontconfig fonts-dejavu-core  # Text
   xvfb                            # window tests
 )

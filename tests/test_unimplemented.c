@@ -99,22 +99,21 @@ static void test_only_the_parts_used(void **state)
     Parsed p;
     /* a trace: only what changes the events sent */
     warn_text(&p, world, MISSING_EVENTS);
-    assert_int_equal(p.diags.count, 4);
-    expect_warning(&p.diags.items[0], 3, 7, "Script is not implemented yet");
-    expect_warning(&p.diags.items[1], 4, 16, "AudioClip is not implemented yet");
-    expect_warning(&p.diags.items[2], 6, 1, "TouchSensor is not implemented yet");
-    expect_warning(&p.diags.items[3], 7, 41, "MovieTexture is not implemented yet");
+    assert_int_equal(p.diags.count, 3); /* Scripts run (issue 9) */
+    expect_warning(&p.diags.items[0], 4, 16, "AudioClip is not implemented yet");
+    expect_warning(&p.diags.items[1], 6, 1, "TouchSensor is not implemented yet");
+    expect_warning(&p.diags.items[2], 7, 41, "MovieTexture is not implemented yet");
     parsed_free(&p);
     /* a snapshot, with no sound and no input: no Sound, no Anchor */
     warn_text(&p, world, MISSING_DRAW | MISSING_EVENTS);
-    assert_int_equal(p.diags.count, 5);
+    assert_int_equal(p.diags.count, 4);
     expect_warning(&p.diags.items[0], 2, 18, "Text is not implemented yet");
     parsed_free(&p);
     /* a check: everything */
     warn_text(&p, world, MISSING_ANY);
-    assert_int_equal(p.diags.count, 7);
-    expect_warning(&p.diags.items[2], 4, 1, "Sound is not implemented yet");
-    expect_warning(&p.diags.items[4], 5, 1, "Anchor links are not implemented yet");
+    assert_int_equal(p.diags.count, 6);
+    expect_warning(&p.diags.items[1], 4, 1, "Sound is not implemented yet");
+    expect_warning(&p.diags.items[3], 5, 1, "Anchor links are not implemented yet");
     parsed_free(&p);
 }
 

@@ -6,6 +6,7 @@
 #include "../core/writer.h"
 #include "../nodes/catalog.h"
 #include "../nodes/unimplemented.h"
+#include "../script/scripting.h"
 #include "commands.h"
 
 #include <errno.h>
@@ -18,6 +19,7 @@ static int usage(FILE *out)
     fputs("usage: vrml check FILE      parse and validate (exit 0 valid, 1 not)\n"
           "       vrml print FILE      write the world as canonical VRML97\n"
           "       vrml trace FILE [--until T] [--step S] [--start T0] [--timeline FILE]\n"
+          "                       [--script-timeout SECONDS] [--script-memory MB]\n"
           "                            run on a simulated clock, print delivered events\n"
           "       vrml snap FILE --out DIR [--at T,...] [--every S --until U] [--timeline FILE]\n"
           "                            [--size WxH] [--viewpoint NAME] [--fields A.x,...] [--aa]\n"
@@ -75,6 +77,7 @@ int main(int argc, char **argv)
     if (scene && strcmp(argv[1], "check") == 0) {
         Unimplemented missing = { 0 };
         unimplemented_warn(&missing, scene, 0, MISSING_ANY, &diags);
+        scripting_check(scene, NULL, &diags); /* each Script's code compiles */
     }
     diag_print(&diags, stderr);
     int rc = scene ? 0 : 1;

@@ -3,7 +3,9 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 bool option_number(const char *s, double *out)
 {
@@ -17,4 +19,28 @@ int compare_doubles(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
     return (x > y) - (x < y);
+}
+
+int option_script(const char *cmd, int argc, char **argv, int *k, ScriptOptions *o)
+{
+    const char *a = argv[*k];
+    bool timeout = strcmp(a, "--script-timeout") == 0;
+    if (!timeout && strcmp(a, "--script-memory") != 0)
+        return 0;
+    double v;
+    if (*k + 1 >= argc) {
+        fprintf(stderr, "vrml %s: %s needs a value\n", cmd, a);
+        return -1;
+    }
+    const char *arg = argv[++*k];
+    if (!option_number(arg, &v) || (timeout ? !(v > 0.0) : !(v >= 1.0 && v <= 1048576.0))) {
+        fprintf(stderr, "vrml %s: %s wants %s, found '%s'\n", cmd, a,
+                timeout ? "seconds > 0" : "megabytes (1-1048576)", arg);
+        return -1;
+    }
+    if (timeout)
+        o->timeout = v;
+    else
+        o->memory = (size_t)v << 20;
+    return 1;
 }

@@ -2,10 +2,17 @@
 #ifndef VRML_OPTIONS_H
 #define VRML_OPTIONS_H
 
+#include "../script/scripting.h"
+
 #include <stdbool.h>
 
 /* A whole argument as a finite number. */
 bool option_number(const char *s, double *out);
+/* The Script options of trace and snap at argv[*k]: --script-timeout
+ * SECONDS (> 0), --script-memory MB (>= 1). 1 when it was one (*k moves
+ * past its value), 0 when it is another option, -1 after an error
+ * message (cmd names the command). */
+int option_script(const char *cmd, int argc, char **argv, int *k, ScriptOptions *o);
 /* qsort order of doubles, ascending. */
 int compare_doubles(const void *a, const void *b);
 

@@ -1,6 +1,6 @@
 /* vrml snap WORLD [--at T,T...] [--every S --until U] [--timeline FILE]
  *            [--size WxH] [--viewpoint NAME] [--fields A.x,B.y] [--aa]
- *            --out DIR
+ *            [--script-timeout S] [--script-memory MB] --out DIR
  * Headless (OSMesa) renders on the simulated clock: at each snapshot time
  * the world runs to that time, then the frame is drawn from the current
  * field values and written as DIR/NNNN.png plus a line of
@@ -57,7 +57,8 @@ static bool add_time(Times *t, double v)
 static int usage(void)
 {
     fputs("usage: vrml snap WORLD --out DIR [--at T,T...] [--every S --until U] [--timeline FILE]\n"
-          "                 [--size WxH] [--viewpoint NAME] [--fields A.x,B.y] [--aa]\n", stderr);
+          "                 [--size WxH] [--viewpoint NAME] [--fields A.x,B.y] [--aa]\n"
+          "                 [--script-timeout SECONDS] [--script-memory MB]\n", stderr);
     return 2;
 }
 
@@ -69,8 +70,15 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
     int width = 640, height = 480, ss = 1;
     Times snaps = { 0 };
     int rc = 2;
+    ScriptOptions script;
+    script_options_default(&script);
     for (int k = 0; k < argc; k++) {
         const char *a = argv[k];
+        int so = option_script("snap", argc, argv, &k, &script);
+        if (so < 0)
+            goto done;
+        if (so)
+            continue;
         bool takes = strcmp(a, "--at") == 0 || strcmp(a, "--every") == 0 || strcmp(a, "--until") == 0 ||
                      strcmp(a, "--timeline") == 0 || strcmp(a, "--size") == 0 || strcmp(a, "--out") == 0 ||
                      strcmp(a, "--viewpoint") == 0 || strcmp(a, "--fields") == 0;
@@ -168,7 +176,7 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
     diag_init(&runtime);
     Printer printer = { false };
     diag_set_sink(&runtime, print_diag, &printer);
-    if (!w) {
+    if (!w || !scripting_configure(w, &script)) {
         fprintf(stderr, "vrml snap: out of memory\n");
         goto cleanup;
     }
@@ -265,6 +273,7 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
     }
     if (progress)
         fputc('\n', stderr);
+    world_end(w); /* Scripts' shutdown(), at the last tick's time */
     rc = 0;
 cleanup:
     if (jsonl && fclose(jsonl) != 0 && rc == 0) {

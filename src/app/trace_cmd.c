@@ -1,4 +1,5 @@
 /* vrml trace WORLD [--until T] [--step S] [--start T0] [--timeline FILE]
+ *                  [--script-timeout S] [--script-memory MB]
  * Runs the world on a simulated clock and prints every event delivered
  * along a ROUTE (and every timeline event), one line each. Ticks are at
  * T0 + k*step (by multiplication, never a running sum) up to --until,
@@ -20,8 +21,15 @@ int cmd_trace(const Registry *reg, int argc, char **argv)
 {
     const char *path = NULL, *timeline_path = NULL;
     double until = NAN, step = 0.1, start = 0.0;
+    ScriptOptions script;
+    script_options_default(&script);
     for (int k = 0; k < argc; k++) {
         const char *a = argv[k];
+        int so = option_script("trace", argc, argv, &k, &script);
+        if (so < 0)
+            return 2;
+        if (so)
+            continue;
         double *num = strcmp(a, "--until") == 0 ? &until : strcmp(a, "--step") == 0 ? &step
                     : strcmp(a, "--start") == 0 ? &start : NULL;
         if (num || strcmp(a, "--timeline") == 0) {
@@ -46,7 +54,8 @@ int cmd_trace(const Registry *reg, int argc, char **argv)
         }
     }
     if (!path) {
-        fprintf(stderr, "usage: vrml trace WORLD [--until T] [--step S] [--start T0] [--timeline FILE]\n");
+        fprintf(stderr, "usage: vrml trace WORLD [--until T] [--step S] [--start T0] [--timeline FILE]\n"
+                        "                  [--script-timeout SECONDS] [--script-memory MB]\n");
         return 2;
     }
     if (!(step > 0.0)) {
@@ -71,7 +80,8 @@ int cmd_trace(const Registry *reg, int argc, char **argv)
     Timeline tl = { 0 };
     int rc = 0;
     double *times = NULL;
-    if (!w) {
+    script.frame_rate = 1.0 / step;
+    if (!w || !scripting_configure(w, &script)) {
         fprintf(stderr, "vrml trace: out of memory\n");
         rc = 1;
         goto done;
@@ -114,6 +124,7 @@ int cmd_trace(const Registry *reg, int argc, char **argv)
         sim_clock_set(&clock, times[k]);
         world_tick(w);
     }
+    world_end(w); /* Scripts' shutdown(), at the last tick's time */
     if (fflush(stdout) != 0)
         rc = 1;
 done:

@@ -279,7 +279,7 @@ bool parse_statements(Parser *P, StatementList *out, bool in_body, const char *w
 }
 
 static Scene *parse_source(const Registry *reg, const Loader *loader, const char *name, Source *src,
-                           DiagList *diags, const LoadChain *parent, int nesting)
+                           DiagList *diags, const LoadChain *parent, int nesting, bool fragment)
 {
     Scene *scene = scene_new(reg, name);
     Parser P;
@@ -305,7 +305,7 @@ static Scene *parse_source(const Registry *reg, const Loader *loader, const char
     P.nesting = nesting;
     P.loader = loader;
     size_t errors_before = diags->errors;
-    bool ok = lex_header(&P.lx) && parse_statements(&P, &scene->statements, false, "file");
+    bool ok = (fragment || lex_header(&P.lx)) && parse_statements(&P, &scene->statements, false, "file");
     if (diags->errors > errors_before)
         ok = false;
     name_map_free(&defs);
@@ -332,7 +332,7 @@ Scene *parse_resource_chained(const Registry *reg, const Loader *loader, const R
         diag_add(diags, DIAG_ERROR, res->url, 1, 1, "%s", err);
         return NULL;
     }
-    Scene *s = parse_source(reg, loader, res->url, src, diags, chain, nesting);
+    Scene *s = parse_source(reg, loader, res->url, src, diags, chain, nesting, false);
     source_close(src);
     return s;
 }
@@ -364,7 +364,7 @@ Scene *vrml_parse_text(const Registry *reg, const char *name, const char *data, 
         diag_add(diags, DIAG_ERROR, name, 1, 1, "out of memory");
         return NULL;
     }
-    Scene *s = parse_source(reg, options_loader(opt), name, src, diags, NULL, 0);
+    Scene *s = parse_source(reg, options_loader(opt), name, src, diags, NULL, 0, opt && opt->fragment);
     source_close(src);
     return s;
 }

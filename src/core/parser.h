@@ -24,6 +24,8 @@
  * included (NULL: loader_local, plain paths and file: URLs). */
 typedef struct {
     const Loader *loader;
+    bool fragment;    /* vrml_parse_text: statements without the header
+                         line (Browser.createVrmlFromString, 4.12.10.8) */
 } ParseOptions;
 
 /* Parses the world at url (opt may be NULL). Returns the scene, or NULL

@@ -278,3 +278,14 @@ bool vrml_write(const Scene *s, FILE *out)
     free(w.seen);
     return !w.oom && !ferror(out);
 }
+
+bool vrml_write_node(const Node *n, FILE *out)
+{
+    Writer w = { out, NULL, 0, 0, false, NULL };
+    if (n)
+        write_node(&w, n, 0);
+    else
+        fputs("NULL", out);
+    free(w.seen);
+    return !w.oom && !ferror(out);
+}

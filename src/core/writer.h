@@ -15,5 +15,8 @@
 
 /* Returns false on an output error. */
 bool vrml_write(const Scene *s, FILE *out);
+/* One node as the value of an SFNode field would be written (a
+ * PROTO instance as its instance statement; NULL as NULL). */
+bool vrml_write_node(const Node *n, FILE *out);
 
 #endif

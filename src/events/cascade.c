@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static bool enqueue(World *w, Node *to, int field, const Route *route, const Value *v)
+static bool enqueue(World *w, Node *to, int field, const Route *route, const Node *from, const Value *v)
 {
     if (w->qcount == w->qcap) {
         size_t cap = w->qcap ? w->qcap * 2 : 64;
@@ -27,6 +27,7 @@ static bool enqueue(World *w, Node *to, int field, const Route *route, const Val
     d->to = to;
     d->field = field;
     d->route = route;
+    d->from = from;
     w->qcount++;
     return true;
 }
@@ -40,6 +41,8 @@ static void trace_delivery(World *w, const Delivery *d)
     if (r) {
         event_name(&r->from->type->fields[r->from_field], true, from, sizeof from);
         fprintf(w->trace, "%s.%s ", world_label(w, r->from), from);
+    } else if (d->from) {
+        fprintf(w->trace, "%s ", world_label(w, d->from));
     } else {
         fputs("- ", w->trace);
     }
@@ -86,7 +89,7 @@ void world_emit(World *w, Node *n, int field, const Value *v)
     f->out_epoch = w->epoch;
     for (size_t k = 0; k < f->nroutes; k++) {
         const Route *r = f->routes[k];
-        if (!enqueue(w, r->to, r->to_field, r, v)) {
+        if (!enqueue(w, r->to, r->to_field, r, NULL, v)) {
             char what[600];
             snprintf(what, sizeof what, "out of memory: an event to %s was lost", world_label(w, r->to));
             world_warn(w, what);
@@ -101,8 +104,33 @@ void world_emit(World *w, Node *n, int field, const Value *v)
             node_set_value(inst, iface, v);
         world_emit(w, inst, iface, v);
     }
-    if (!w->in_cascade)
+    if (!w->in_cascade) {
+        w->cascade++;
         run_cascade(w); /* a sensor's eventOut starts a cascade of its own */
+    }
+    world_leave(w);
+}
+
+void world_post(World *w, const Node *from, Node *to, int field, const Value *v)
+{
+    if (!enqueue(w, to, field, NULL, from, v)) {
+        char what[600];
+        snprintf(what, sizeof what, "out of memory: an event to %s was lost", world_label(w, to));
+        world_warn(w, what);
+    }
+}
+
+void world_cascade(World *w, void (*start)(World *w, void *arg), void *arg)
+{
+    world_enter(w);
+    bool nested = w->in_cascade;
+    if (!nested) {
+        w->cascade++;
+        w->in_cascade = true;
+    }
+    start(w, arg);
+    if (!nested)
+        run_cascade(w);
     world_leave(w);
 }
 
@@ -118,17 +146,25 @@ void world_send_out(World *w, Node *n, int field, const Value *v)
     world_emit(w, n, field, v);
 }
 
-/* Breadth-first: deliveries in the order they were queued. Its callers
- * hold the world busy (world_enter), so no node goes while it runs. */
+/* Breadth-first: deliveries in the order they were queued; when the
+ * queue is empty, the extension's cascade_end (eventsProcessed) may queue
+ * more. Its callers hold the world busy (world_enter), so no node goes
+ * while it runs. */
 static void run_cascade(World *w)
 {
     w->in_cascade = true;
-    while (w->qcount) {
+    for (;;) {
+        if (!w->qcount) {
+            if (w->ext && w->ext->cascade_end && w->ext->cascade_end(w, w->ext_data) && w->qcount)
+                continue;
+            break;
+        }
         Delivery d = w->queue[w->qhead];
         w->qhead = (w->qhead + 1) % w->qcap;
         w->qcount--;
         FieldRt *f = world_field_rt(w, d.to, d.field);
-        if (f && f->in_epoch != w->epoch) {
+        bool leaving = w->gone && d.to->id < w->ngone && w->gone[d.to->id];
+        if (f && f->in_epoch != w->epoch && !leaving) {
             f->in_epoch = w->epoch; /* 4.10.4: one event per eventIn */
             w->delivered++;
             if (w->trace)
@@ -171,6 +207,12 @@ void world_tick(World *w)
         w->epoch++;
     w->started = true;
     w->now = now;
+    if (first && w->ext && w->ext->start) {
+        /* 4.12.3: Scripts' initialize() before any other event; their
+         * events come before (a round of 4.10.4 of their own) */
+        w->ext->start(w, w->ext_data);
+        w->epoch++;
+    }
     if (first) {
         /* 4.6.10 rule 4: the first node of each bindable kind in the
          * file is bound, and sends isBound TRUE */
@@ -193,12 +235,13 @@ void world_tick(World *w)
         Pending *p = &w->pending[done++];
         FieldRt *f = world_field_rt(w, p->node, p->field);
         if (f && f->in_epoch != w->epoch) {
-            Delivery d = { p->node, p->field, NULL, p->value };
+            Delivery d = { p->node, p->field, NULL, NULL, p->value };
             f->in_epoch = w->epoch;
             w->delivered++;
             if (w->trace)
                 trace_delivery(w, &d);
             w->in_cascade = true;
+            w->cascade++;
             deliver(w, p->node, p->field, &p->value);
             run_cascade(w);
         }
@@ -233,4 +276,14 @@ void world_tick_again(World *w, Node *n)
     if (!GROW(w->again, w->again_cap, w->nagain + 1, 8))
         return;
     w->again[w->nagain++] = n;
+}
+
+void world_end(World *w)
+{
+    if (!w->started || !w->ext || !w->ext->end)
+        return;
+    world_enter(w);
+    w->epoch++;
+    w->ext->end(w, w->ext_data);
+    world_leave(w);
 }

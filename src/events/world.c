@@ -148,6 +148,20 @@ void node_rt_free(NodeRt *r)
     free(r->label);
 }
 
+void world_extend(World *w, const WorldExtension *ops, void *data)
+{
+    w->ext = ops;
+    w->ext_data = data;
+}
+
+void *world_extension(const World *w, const WorldExtension *ops)
+{
+    return w->ext == ops ? w->ext_data : NULL;
+}
+
+uint32_t world_cascade_number(const World *w) { return w->cascade; }
+Scene *world_scene(const World *w) { return w->scene; }
+
 void world_free(World *w)
 {
     if (!w)
@@ -158,6 +172,8 @@ void world_free(World *w)
         if (n && !n->is_template && b && b->destroy && w->rt[k].state)
             b->destroy(w, n);
     }
+    if (w->ext && w->ext->free)
+        w->ext->free(w->ext_data);
     for (size_t k = 0; k < w->nrt; k++)
         node_rt_free(&w->rt[k]);
     for (size_t k = 0; k < w->qcount; k++)

@@ -10,7 +10,10 @@
  *      routes, in the order the routes were made (file order);
  *   then the time-dependent nodes started by a cascade after their own
  *   evaluation (world_tick_again) are evaluated again, as in 3-4;
- *   (5. Scripts' eventsProcessed, with the Script issue.)
+ *   5. when a cascade's queue is empty, Scripts' eventsProcessed (the
+ *      world's extension, cascade_end); what they send continues it.
+ * Before the first tick the extension's start runs (Scripts'
+ * initialize()), and world_end runs its end (shutdown()).
  * Each eventOut a node emits on its own starts a cascade of its own; all
  * carry the frame's timestamp. 4.10.4: within one timestamp no eventOut
  * sends twice and no eventIn receives twice; an event so blocked is not
@@ -115,6 +118,44 @@ bool world_delete_route(World *w, Node *from, int from_field, Node *to, int to_f
 const char *world_label(World *w, const Node *n);
 /* The node with that label, or NULL. */
 Node *world_find(World *w, const char *label);
+
+/* A subsystem that lives with the world (the Scripts: src/script); each
+ * hook may be NULL. */
+typedef struct {
+    /* The first tick, its time set, before anything else happens in it
+     * (4.12.3: initialize). Its events have their own round of 4.10.4. */
+    void (*start)(World *w, void *data);
+    /* A cascade's queue ran empty: true when it queued more events
+     * (4.12.4: eventsProcessed), which continue the same cascade. */
+    bool (*cascade_end)(World *w, void *data);
+    /* world_end: the run ends (shutdown). */
+    void (*end)(World *w, void *data);
+    /* Nodes are about to leave (world_release; gone by node id, up to
+     * count): events sent meanwhile to one of them are not delivered. */
+    void (*leaving)(World *w, void *data, const bool *gone, size_t count);
+    void (*free)(void *data);
+} WorldExtension;
+
+/* Installs the extension (one; the world frees data with ops->free).
+ * world_extension gives data back when ops is the one installed. */
+void world_extend(World *w, const WorldExtension *ops, void *data);
+void *world_extension(const World *w, const WorldExtension *ops);
+
+/* The run ends, at the time of its last tick: the extension's end, in a
+ * round of 4.10.4 of its own. */
+void world_end(World *w);
+
+/* For behaviours: runs start(w, arg), whose events are one cascade at
+ * the current time (inside the cascade that runs, if one does). */
+void world_cascade(World *w, void (*start)(World *w, void *arg), void *arg);
+/* For behaviours: an event from node `from` straight to eventIn `field`
+ * of `to`, not along a route (a Script's directOutput, 4.12.5); it joins
+ * the cascade's queue and is traced with from's label alone. */
+void world_post(World *w, const Node *from, Node *to, int field, const Value *v);
+/* Counts the cascades: the number of the one running now. */
+uint32_t world_cascade_number(const World *w);
+/* The scene the world runs. */
+Scene *world_scene(const World *w);
 
 /* Counters for benchmarks. */
 unsigned long long world_events_delivered(const World *w);

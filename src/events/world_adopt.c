@@ -283,14 +283,38 @@ void world_release(World *w, Node *const *nodes, size_t n)
         w->nreleasing += n;
         return;
     }
-    bool *gone = calloc(w->scene->node_count + 1, sizeof *gone);
+    size_t count = w->scene->node_count;
+    bool *gone = calloc(count + 1, sizeof *gone);
     if (!gone || !release_set(w, nodes, n, gone)) {
         world_report(w, "out of memory: %zu node%s could not be let go; they are kept", n, n == 1 ? "" : "s");
         free(gone);
         return;
     }
+    if (w->ext && w->ext->leaving) {
+        /* 4.12.3: Scripts that go run shutdown() first; what it sends to
+         * the nodes that go with them is not delivered */
+        w->busy++;
+        w->gone = gone;
+        w->ngone = count;
+        w->ext->leaving(w, w->ext_data, gone, count);
+        w->gone = NULL;
+        w->busy--;
+        if (w->scene->node_count > count) { /* it made nodes: they stay */
+            bool *more = realloc(gone, (w->scene->node_count + 1) * sizeof *gone);
+            if (!more) {
+                world_report(w, "out of memory: %zu node%s could not be let go; they are kept", n,
+                             n == 1 ? "" : "s");
+                free(gone);
+                return;
+            }
+            gone = more;
+            memset(gone + count, 0, (w->scene->node_count + 1 - count) * sizeof *gone);
+        }
+    }
     release_now(w, gone);
     free(gone);
+    if (w->nreleasing && !w->busy)
+        release_requested(w);
 }
 
 void world_enter(World *w) { w->busy++; }

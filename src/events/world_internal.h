@@ -37,6 +37,7 @@ typedef struct {
     Node *to;
     int field;
     const Route *route;      /* NULL for an injected event */
+    const Node *from;        /* world_post's sender, else NULL */
     Value value;             /* owned copy */
 } Delivery;
 
@@ -75,6 +76,11 @@ struct World {
     Delivery *queue;         /* ring buffer */
     size_t qhead, qcount, qcap;
     bool in_cascade;
+    uint32_t cascade;        /* world_cascade_number */
+    const bool *gone;        /* nodes leaving (by id, up to ngone): */
+    size_t ngone;            /* no event reaches them */
+    const WorldExtension *ext;
+    void *ext_data;
     uint32_t epoch;
     double now;
     bool started;

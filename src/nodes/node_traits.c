@@ -16,7 +16,7 @@ static bool has_panorama(const Node *n)
 }
 
 /* The issues that will implement each: interaction (sensors, Anchor),
- * Script, URLs (Inline), media (Text, Background images, MovieTexture,
+ * URLs (Inline), media (Text, Background images, MovieTexture,
  * sound). */
 #define NOT_YET "is not implemented yet: "
 #define NOT_SENT "it sends no events"
@@ -60,9 +60,7 @@ static const NodeTraits traits[STANDARD_COUNT] = {
     [STANDARD_PositionInterpolator] = { .behaviour = &position_interpolator_behaviour },
     [STANDARD_ProximitySensor] = SENSOR,
     [STANDARD_ScalarInterpolator] = { .behaviour = &scalar_interpolator_behaviour },
-    [STANDARD_Script] = { .missing = NOT_YET "its code does not run; events sent to it are dropped and it "
-                                             "sends none",
-                          .missing_in = MISSING_EVENTS },
+    [STANDARD_Script] = { .behaviour = &script_behaviour },
     [STANDARD_Sound] = { .missing = NOT_YET "nothing is heard", .missing_in = MISSING_SOUND },
     [STANDARD_Sphere] = { .mesh = mesh_build_sphere },
     [STANDARD_SphereSensor] = SENSOR,

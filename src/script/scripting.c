@@ -1,0 +1,265 @@
+/* The host of a world's Scripts: options, the engine they share, and the
+ * three places the event model calls them (4.12.3, 4.12.4): initialize()
+ * at the first tick, eventsProcessed() when a cascade's queue is empty,
+ * shutdown() when the run ends or a Script leaves the world. */
+#define _POSIX_C_SOURCE 200809L /* clock_gettime, open_memstream, strncasecmp */
+#include "script_internal.h"
+
+#include "../core/alloc.h"
+#include "../core/resource.h"
+#include "../nodes/catalog.h"
+
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/time.h>
+
+void script_options_default(ScriptOptions *o)
+{
+    *o = (ScriptOptions){ .timeout = SCRIPT_DEFAULT_TIMEOUT,
+                          .memory = (size_t)SCRIPT_DEFAULT_MEMORY_MB << 20,
+                          .messages = stderr };
+}
+
+static double now_ms(void *user)
+{
+    ScriptHost *h = user;
+    if (h->opt.real_time) {
+        struct timeval tv;
+        gettimeofday(&tv, NULL);
+        return (double)tv.tv_sec * 1000.0 + tv.tv_usec / 1000.0;
+    }
+    return world_now(h->world) * 1000.0; /* the simulated clock */
+}
+
+/* 4.12.3: initialize() of every Script, in creation (file) order, each
+ * its own cascade at the start time. */
+static void host_start(World *w, void *data)
+{
+    (void)w;
+    ScriptHost *h = data;
+    h->started = true;
+    size_t n = h->count; /* Scripts initialize() makes start after it */
+    for (size_t k = 0; k < n; k++)
+        script_load(h->scripts[k]);
+    for (size_t k = 0; k < n && k < h->count; k++) {
+        ScriptNode *sn = h->scripts[k];
+        if (!sn->started) {
+            sn->started = true;
+            script_run(sn, "initialize", NULL);
+        }
+    }
+}
+
+/* 4.12.4: every Script that received an event in this cascade and has
+ * not run eventsProcessed in it runs it, in the order they first
+ * received one. */
+static bool host_cascade_end(World *w, void *data)
+{
+    (void)w;
+    ScriptHost *h = data;
+    if (!h->nlisted)
+        return false;
+    size_t n = h->nlisted;
+    ScriptNode **due = malloc(n * sizeof *due);
+    if (!due)
+        return false;
+    memcpy(due, h->listed, n * sizeof *due);
+    h->nlisted = 0;
+    for (size_t k = 0; k < n; k++)
+        if (!due[k]->shut_down)
+            script_run(due[k], "eventsProcessed", NULL);
+    free(due);
+    return true;
+}
+
+static void shut_down(ScriptNode *sn)
+{
+    if (sn->shut_down)
+        return;
+    sn->shut_down = true;
+    if (sn->started && sn->has_shutdown)
+        script_run(sn, "shutdown", NULL);
+}
+
+/* The run ends: shutdown() of each Script, in creation order. */
+static void host_end(World *w, void *data)
+{
+    (void)w;
+    ScriptHost *h = data;
+    for (size_t k = 0; k < h->count; k++)
+        shut_down(h->scripts[k]);
+}
+
+static void host_leaving(World *w, void *data, const bool *gone, size_t count)
+{
+    (void)w;
+    ScriptHost *h = data;
+    for (size_t k = 0; k < h->count; k++) {
+        ScriptNode *sn = h->scripts[k];
+        if (sn->node->id < count && gone[sn->node->id])
+            shut_down(sn);
+    }
+}
+
+static void host_free(void *data)
+{
+    ScriptHost *h = data;
+    /* the Scripts' own state went with their nodes (destroy) */
+    js_engine_free(h->engine);
+    free(h->scripts);
+    free(h->listed);
+    free(h->waiting);
+    free(h->description);
+    name_map_free(&h->reported);
+    free(h);
+}
+
+static const WorldExtension host_ops = {
+    .start = host_start,
+    .cascade_end = host_cascade_end,
+    .end = host_end,
+    .leaving = host_leaving,
+    .free = host_free,
+};
+
+ScriptHost *script_host(World *w)
+{
+    ScriptHost *h = world_extension(w, &host_ops);
+    if (h)
+        return h;
+    if (!(h = calloc(1, sizeof *h)))
+        return NULL;
+    h->world = w;
+    script_options_default(&h->opt);
+    h->hooks = script_hooks;
+    name_map_init(&h->reported);
+    world_extend(w, &host_ops, h);
+    return h;
+}
+
+JsEngine *script_engine(ScriptHost *h)
+{
+    if (!h->engine) {
+        JsLimits limits = { h->opt.timeout, h->opt.memory, now_ms, h };
+        h->engine = js_engine_new(&limits);
+    }
+    return h->engine;
+}
+
+bool scripting_configure(World *w, const ScriptOptions *o)
+{
+    ScriptHost *h = script_host(w);
+    if (!h)
+        return false;
+    h->opt = *o;
+    if (!h->opt.messages)
+        h->opt.messages = stderr;
+    if (h->engine)
+        js_engine_set_limits(h->engine, o->timeout, o->memory);
+    return true;
+}
+
+size_t scripting_memory(const World *w)
+{
+    ScriptHost *h = world_extension(w, &host_ops);
+    return h && h->engine ? js_engine_memory(h->engine) : 0;
+}
+
+/* Once per distinct line. */
+static void say(ScriptHost *h, const char *line)
+{
+    if (name_map_get(&h->reported, line))
+        return;
+    name_map_put(&h->reported, line, (void *)1);
+    fprintf(h->opt.messages, "%s\n", line);
+    fflush(h->opt.messages);
+}
+
+void script_error(ScriptHost *h, ScriptNode *sn, const char *function, const char *message, int line)
+{
+    char text[1200], where[40] = "";
+    if (line > 0)
+        snprintf(where, sizeof where, " (script line %d)", line);
+    snprintf(text, sizeof text, "%s:%d:%d: error: Script %s: %s: %s%s", sn->base_url ? sn->base_url : "-",
+             sn->node->line, sn->node->col, world_label(h->world, sn->node), function, message, where);
+    say(h, text);
+}
+
+void script_warning(ScriptHost *h, ScriptNode *sn, const char *fmt, ...)
+{
+    char msg[900], text[1200];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    snprintf(text, sizeof text, "%s:%d:%d: warning: Script %s: %s", sn->base_url ? sn->base_url : "-",
+             sn->node->line, sn->node->col, world_label(h->world, sn->node), msg);
+    say(h, text);
+}
+
+/* The code of one url entry compiles, or a warning says why not; true
+ * when the entry gave code (the later ones are not looked at). */
+static bool check_entry(JsEngine *e, const Scene *s, const Node *n, const char *url, const Loader *loader,
+                        DiagList *diags)
+{
+    const char *file = scene_node_url(s, n);
+    const char *name = n->name ? n->name : "Script";
+    char *code = NULL;
+    size_t size = 0;
+    const char *text = script_inline_code(url);
+    if (text) {
+        size = strlen(text);
+    } else if (script_is_java(url) || script_other_language(url)) {
+        diag_add(diags, DIAG_WARNING, file, n->line, n->col, "Script %s: '%.60s' is not ECMAScript: skipped", name,
+                 url);
+        return false;
+    } else {
+        Resource r;
+        char why[600] = "";
+        if (loader_load(loader, file, url, &r, why, sizeof why)) {
+            code = script_read_resource(&r, &size, why, sizeof why);
+            resource_free(&r);
+        }
+        if (!code) {
+            diag_add(diags, DIAG_WARNING, file, n->line, n->col, "Script %s: '%s': %s", name, url, why);
+            return false;
+        }
+        text = code;
+    }
+    JsError err = { "", 0 };
+    if (!js_engine_check(e, text, size, name, &err)) {
+        char where[40] = "";
+        if (err.line > 0)
+            snprintf(where, sizeof where, " (script line %d)", err.line);
+        diag_add(diags, DIAG_WARNING, file, n->line, n->col, "Script %s: compile: %s%s", name, err.message, where);
+    }
+    free(code);
+    return true;
+}
+
+void scripting_check(const Scene *s, const Loader *loader, DiagList *diags)
+{
+    JsEngine *e = NULL;
+    for (size_t k = 0; k < s->node_count; k++) {
+        const Node *n = s->nodes[k];
+        if (!n || n->is_template || !n->type->is_script)
+            continue;
+        if (!e) {
+            JsLimits limits = { SCRIPT_DEFAULT_TIMEOUT, (size_t)SCRIPT_DEFAULT_MEMORY_MB << 20, NULL, NULL };
+            if (!(e = js_engine_new(&limits))) {
+                diag_add(diags, DIAG_WARNING, s->url, 0, 0, "the script engine could not start: Scripts not checked");
+                return;
+            }
+        }
+        const Value *urls = &n->values[F_Script_url];
+        char *const *u = urls->u.mf.data;
+        size_t j = 0;
+        while (j < urls->u.mf.count && !check_entry(e, s, n, u[j], loader, diags))
+            j++;
+        if (urls->u.mf.count == 0)
+            diag_add(diags, DIAG_WARNING, scene_node_url(s, n), n->line, n->col,
+                     "Script %s has no url, so it does nothing", n->name ? n->name : "Script");
+    }
+    js_engine_free(e);
+}
