@@ -61,9 +61,8 @@ add_library(vrml_script STATIC
   src/script/js_duktape.c
   src/script/script_browser.c
   src/script/script_node.c
-  src/script/scripting.c
-  ${VRML_OBJECTS_C})
-target_link_libraries(vrml_script PUBLIC vrml_events vrml_duktape)
+  src/script/scripting.c)
+target_link_libraries(vrml_script PUBLIC vrml_events vrml_duktape vrml_objects_js)
 
 add_library(vrml_nodes STATIC
   src/nodes/bindables.c

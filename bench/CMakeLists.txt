@@ -9,3 +9,6 @@ target_link_libraries(bench_events PRIVATE vrml_nodes)
 
 add_executable(bench_snap bench_snap.c)
 target_link_libraries(bench_snap PRIVATE vrml_headless)
+
+add_executable(bench_script bench_script.c)
+target_link_libraries(bench_script PRIVATE vrml_nodes)

@@ -51,3 +51,4 @@ add_custom_command(
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   DEPENDS ${VRML_OBJECTS_JS} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   COMMENT "Embedding vrml_objects.js")
+add_library(vrml_objects_js STATIC ${VRML_OBJECTS_C})

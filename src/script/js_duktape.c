@@ -1,9 +1,12 @@
 /* js_engine.h on Duktape 2.7 (built by cmake/duktape.cmake with the
  * execution timeout on). The only file that knows the engine.
  *
- * Each JsScript is a Duktape thread with a global environment of its
- * own; the Annex C objects are compiled once per engine and loaded as
- * bytecode into each. A script's fields and eventOuts are accessor
+ * The heap's first thread holds what all scripts share: the built-ins,
+ * the Annex C objects (vrml_objects.js, run once), Browser, print. Each
+ * JsScript is a thread whose global object is its own, inheriting from
+ * that shared one, so that its functions, fields and implicit globals
+ * are its own while built-ins are not copied (a fresh global environment
+ * per script cost 250 KB). A script's fields and eventOuts are accessor
  * properties of its global object: the getter gives the stored object
  * (so `f.x = 1` changes field f), the setter converts what is assigned
  * to the field's type and stores a copy (C.6.2). */
@@ -31,8 +34,9 @@ struct JsEngine {
     bool timed_out;
     bool over_memory;          /* the cap refused an allocation */
     JsScript *current;         /* the script whose call runs */
-    void *objects_bytecode;    /* vrml_objects.js compiled */
-    size_t objects_size;
+    void *protos[VT_COUNT];    /* heap pointers: SF prototypes */
+    void *make_mf;             /* __vrml_mf */
+    void *make_node;           /* __vrml_node */
     unsigned next_script;      /* heap stash index of the next thread */
 };
 
@@ -46,10 +50,10 @@ struct JsScript {
     ValueType *slot_types;
     char **slot_names;
     bool *assigned;
+    bool *watch;               /* read after every call, assigned or not */
+    Value *out;                /* read after the last call ... */
+    bool *have;                /* ... when this is set */
     int nslots, slot_cap;
-    void *protos[VT_COUNT];    /* heap pointers: SF prototypes */
-    void *make_mf;             /* __vrml_mf */
-    void *make_node;           /* __vrml_node */
     uint64_t rng;
     char *name;                /* its code's name, in stack traces */
 };
@@ -153,6 +157,16 @@ double vrml_js_date_now(struct duk_hthread *ctx)
 
 /* ---- Values: VRML -> JS ---- */
 
+/* 10^k for the exponents of floats (|k| <= 45). */
+static double p10n(int k)
+{
+    static const double pos[] = { 1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14,
+                                  1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22 };
+    if (k >= 0 && k <= 22)
+        return pos[k];
+    return pow(10.0, k);
+}
+
 /* A float as the double of its shortest decimal text, so that 0.1f is
  * 0.1 in the script (and in what it prints), not 0.10000000149. */
 static double float_to_js(float f)
@@ -162,7 +176,12 @@ static double float_to_js(float f)
     double d = f;
     if (d == 0 || !isfinite(d))
         return d;
-    int e10 = (int)floor(log10(fabs(d)));
+    int e2;
+    frexp(d, &e2); /* |d| in [2^(e2-1), 2^e2): its decimal exponent is
+                      floor((e2-1) log10 2) or one more */
+    int e10 = (int)floor((e2 - 1) * 0.30102999566398120);
+    if (fabs(d) >= p10n(e10 + 1))
+        e10++;
     for (int digits = 6; digits <= 9; digits++) {
         int k = digits - 1 - e10;
         double r;
@@ -187,15 +206,27 @@ static const char *const sf_keys[][4] = {
 
 static void push_value(JsScript *s, duk_context *ctx, const Value *v);
 
+/* Property keys through Duktape's literal cache: the key strings here are
+ * all static, so each is interned once, not at every use. */
+static void get_key(duk_context *ctx, duk_idx_t idx, const char *key)
+{
+    duk_get_prop_literal_raw(ctx, idx, key, strlen(key));
+}
+
+static void put_key(duk_context *ctx, duk_idx_t idx, const char *key)
+{
+    duk_put_prop_literal_raw(ctx, idx, key, strlen(key));
+}
+
 static void push_sf_floats(JsScript *s, duk_context *ctx, ValueType t, const float *f)
 {
     duk_push_object(ctx);
-    duk_push_heapptr(ctx, s->protos[t]);
+    duk_push_heapptr(ctx, s->e->protos[t]);
     duk_set_prototype(ctx, -2);
     int n = value_type_float_count(t);
     for (int k = 0; k < n; k++) {
         duk_push_number(ctx, float_to_js(f[k]));
-        duk_put_prop_string(ctx, -2, sf_keys[t][k]);
+        put_key(ctx, -2, sf_keys[t][k]);
     }
 }
 
@@ -205,7 +236,7 @@ static void push_node(JsScript *s, duk_context *ctx, const Node *n)
         duk_push_null(ctx);
         return;
     }
-    duk_push_heapptr(ctx, s->make_node);
+    duk_push_heapptr(ctx, s->e->make_node);
     duk_push_number(ctx, s->hooks->handle_of(s->user, n));
     duk_call(ctx, 1);
 }
@@ -214,7 +245,7 @@ static void push_node(JsScript *s, duk_context *ctx, const Node *n)
 static void push_mf(JsScript *s, duk_context *ctx, const Value *v)
 {
     ValueType et = value_type_element(v->type);
-    duk_push_heapptr(ctx, s->make_mf);
+    duk_push_heapptr(ctx, s->e->make_mf);
     duk_push_string(ctx, value_type_name(v->type));
     duk_idx_t arr = duk_push_array(ctx);
     const MFArray *mf = &v->u.mf;
@@ -248,18 +279,18 @@ static void push_value(JsScript *s, duk_context *ctx, const Value *v)
     case VT_SFImage: {
         const Image *img = &v->u.img;
         duk_push_object(ctx);
-        duk_push_heapptr(ctx, s->protos[VT_SFImage]);
+        duk_push_heapptr(ctx, s->e->protos[VT_SFImage]);
         duk_set_prototype(ctx, -2);
         duk_push_int(ctx, img->width);
-        duk_put_prop_string(ctx, -2, "x");
+        put_key(ctx, -2, "x");
         duk_push_int(ctx, img->height);
-        duk_put_prop_string(ctx, -2, "y");
+        put_key(ctx, -2, "y");
         duk_push_int(ctx, img->components);
-        duk_put_prop_string(ctx, -2, "comp");
+        put_key(ctx, -2, "comp");
         size_t count = (size_t)img->width * (size_t)img->height;
         Value pixels = { .type = VT_MFInt32, .u.mf = { count, img->pixels } };
         push_mf(s, ctx, &pixels);
-        duk_put_prop_string(ctx, -2, "array");
+        put_key(ctx, -2, "array");
         return;
     }
     default:
@@ -275,7 +306,7 @@ static const char *type_tag(duk_context *ctx, duk_idx_t idx)
 {
     if (!duk_is_object(ctx, idx))
         return "";
-    duk_get_prop_string(ctx, idx, "__type");
+    get_key(ctx, idx, "__type");
     const char *t = duk_is_string(ctx, -1) ? duk_get_string(ctx, -1) : "";
     duk_pop(ctx);
     return t; /* interned, kept alive by the prototype */
@@ -332,7 +363,7 @@ static bool get_floats(duk_context *ctx, duk_idx_t idx, ValueType t, float *f)
         return false;
     for (int k = 0; k < n; k++) {
         if (tagged)
-            duk_get_prop_string(ctx, idx, sf_keys[t][k]);
+            get_key(ctx, idx, sf_keys[t][k]);
         else
             duk_get_prop_index(ctx, idx, (duk_uarridx_t)k);
         f[k] = (float)duk_to_number(ctx, -1);
@@ -350,7 +381,7 @@ static Node *get_node(JsScript *s, duk_context *ctx, duk_idx_t idx, bool *ok)
         *ok = false;
         return NULL;
     }
-    duk_get_prop_string(ctx, idx, "__node");
+    get_key(ctx, idx, "__node");
     uint32_t h = (uint32_t)duk_to_number(ctx, -1);
     duk_pop(ctx);
     return s->hooks->node_of(s->user, h);
@@ -363,7 +394,7 @@ static bool get_mf(JsScript *s, duk_context *ctx, duk_idx_t idx, ValueType t, Va
     duk_idx_t top = duk_get_top(ctx);
     const char *tag = type_tag(ctx, idx);
     if (strcmp(tag, value_type_name(t)) == 0) {
-        duk_get_prop_string(ctx, idx, "__backing");
+        get_key(ctx, idx, "__backing");
         idx = duk_get_top_index(ctx);
     } else if (!duk_is_array(ctx, idx)) {
         /* one element of the MF's type, or a string for an MFString */
@@ -441,7 +472,7 @@ static bool get_image(JsScript *s, duk_context *ctx, duk_idx_t idx, Value *out, 
     int32_t dims[3];
     static const char *const keys[] = { "x", "y", "comp" };
     for (int k = 0; k < 3; k++) {
-        duk_get_prop_string(ctx, idx, keys[k]);
+        get_key(ctx, idx, keys[k]);
         dims[k] = to_int32(duk_to_number(ctx, -1));
         duk_pop(ctx);
     }
@@ -451,7 +482,7 @@ static bool get_image(JsScript *s, duk_context *ctx, duk_idx_t idx, Value *out, 
         return false;
     }
     Value px;
-    duk_get_prop_string(ctx, idx, "array");
+    get_key(ctx, idx, "array");
     bool ok = get_mf(s, ctx, -1, VT_MFInt32, &px, why, whyn);
     duk_pop(ctx);
     if (!ok)
@@ -471,7 +502,7 @@ static bool get_image(JsScript *s, duk_context *ctx, duk_idx_t idx, Value *out, 
  * free) when it is not one. */
 static bool get_value(JsScript *s, duk_context *ctx, duk_idx_t idx, ValueType t, Value *out, char *why, size_t whyn)
 {
-    double d;
+    double d = 0;
     bool ok = true;
     value_init(out, t);
     switch (t) {
@@ -716,64 +747,6 @@ static duk_ret_t random_call(duk_context *ctx)
 
 /* ---- Engine and scripts ---- */
 
-static duk_ret_t compile_objects(duk_context *ctx, void *udata)
-{
-    (void)udata;
-    duk_push_string(ctx, "vrml_objects.js");
-    duk_compile_lstring_filename(ctx, 0, vrml_objects_js, vrml_objects_js_size);
-    duk_dump_function(ctx);
-    return 1;
-}
-
-JsEngine *js_engine_new(const JsLimits *limits)
-{
-    JsEngine *e = calloc(1, sizeof *e);
-    if (!e)
-        return NULL;
-    e->limits = *limits;
-    e->limits.memory = SIZE_MAX; /* the objects' bytecode is ours */
-    e->ctx = duk_create_heap(heap_alloc, heap_realloc, heap_free, e, heap_fatal);
-    if (!e->ctx) {
-        free(e);
-        return NULL;
-    }
-    if (duk_safe_call(e->ctx, compile_objects, NULL, 0, 1) != DUK_EXEC_SUCCESS) {
-        fprintf(stderr, "vrml: vrml_objects.js: %s\n", duk_safe_to_string(e->ctx, -1));
-        js_engine_free(e);
-        return NULL;
-    }
-    duk_size_t size;
-    const void *code = duk_get_buffer(e->ctx, -1, &size);
-    e->objects_bytecode = malloc(size);
-    if (!e->objects_bytecode) {
-        js_engine_free(e);
-        return NULL;
-    }
-    memcpy(e->objects_bytecode, code, size);
-    e->objects_size = size;
-    duk_pop(e->ctx);
-    e->limits.memory = limits->memory;
-    return e;
-}
-
-void js_engine_free(JsEngine *e)
-{
-    if (!e)
-        return;
-    if (e->ctx)
-        duk_destroy_heap(e->ctx);
-    free(e->objects_bytecode);
-    free(e);
-}
-
-void js_engine_set_limits(JsEngine *e, double timeout, size_t memory)
-{
-    e->limits.timeout = timeout;
-    e->limits.memory = memory;
-}
-
-size_t js_engine_memory(const JsEngine *e) { return e->used; }
-
 static void put_native(duk_context *ctx, duk_idx_t obj, const char *name, duk_c_function fn, duk_idx_t nargs,
                        int magic)
 {
@@ -782,10 +755,10 @@ static void put_native(duk_context *ctx, duk_idx_t obj, const char *name, duk_c_
     duk_put_prop_string(ctx, obj, name);
 }
 
-/* The new thread's global environment: natives, then the objects. */
-static duk_ret_t setup_script(duk_context *ctx, void *udata)
+/* The shared global: natives, Browser, then the objects. */
+static duk_ret_t setup_shared(duk_context *ctx, void *udata)
 {
-    JsScript *s = udata;
+    JsEngine *e = udata;
     duk_push_global_object(ctx);
     duk_idx_t g = duk_get_top_index(ctx);
     put_native(ctx, g, "__vrml_node_get", node_get, 2, 0);
@@ -802,40 +775,92 @@ static duk_ret_t setup_script(duk_context *ctx, void *udata)
     put_native(ctx, b, "createVRMLFromURL", browser_call, DUK_VARARGS, JS_CREATE_VRML_FROM_URL);
     put_native(ctx, b, "print", print_call, DUK_VARARGS, 0);
     duk_put_prop_string(ctx, g, "Browser");
-    duk_get_prop_string(ctx, g, "Math");
-    put_native(ctx, -1, "random", random_call, 0, 0);
-    duk_pop(ctx);
-    duk_push_array(ctx);
-    s->slots = duk_get_heapptr(ctx, -1);
-    duk_put_prop_string(ctx, g, "\xff" "slots"); /* kept alive by the global */
-
-    duk_push_external_buffer(ctx);
-    duk_config_buffer(ctx, -1, s->e->objects_bytecode, s->e->objects_size);
-    duk_load_function(ctx);
+    duk_push_string(ctx, "vrml_objects.js");
+    duk_compile_lstring_filename(ctx, 0, vrml_objects_js, vrml_objects_js_size);
     duk_call(ctx, 0);
     duk_pop(ctx);
-
     static const ValueType protos[] = { VT_SFColor, VT_SFRotation, VT_SFVec2f, VT_SFVec3f, VT_SFImage };
+    duk_push_array(ctx); /* kept here whatever a script's code replaces */
     for (size_t k = 0; k < sizeof protos / sizeof *protos; k++) {
         duk_get_prop_string(ctx, g, value_type_name(protos[k]));
         duk_get_prop_string(ctx, -1, "prototype");
-        s->protos[protos[k]] = duk_get_heapptr(ctx, -1);
-        duk_pop_2(ctx);
-    }
-    duk_push_array(ctx); /* what the script's code may replace, kept */
-    for (size_t k = 0; k < sizeof protos / sizeof *protos; k++) {
-        duk_push_heapptr(ctx, s->protos[protos[k]]);
-        duk_put_prop_index(ctx, -2, (duk_uarridx_t)k);
+        e->protos[protos[k]] = duk_get_heapptr(ctx, -1);
+        duk_put_prop_index(ctx, -3, (duk_uarridx_t)k);
+        duk_pop(ctx);
     }
     duk_get_prop_string(ctx, g, "__vrml_mf");
-    s->make_mf = duk_get_heapptr(ctx, -1);
+    e->make_mf = duk_get_heapptr(ctx, -1);
     duk_put_prop_index(ctx, -2, 100);
     duk_get_prop_string(ctx, g, "__vrml_node");
-    s->make_node = duk_get_heapptr(ctx, -1);
+    e->make_node = duk_get_heapptr(ctx, -1);
     duk_put_prop_index(ctx, -2, 101);
     duk_put_prop_string(ctx, g, "\xff" "kept");
-    if (!s->make_mf || !s->make_node)
+    for (size_t k = 0; k < sizeof protos / sizeof *protos; k++)
+        if (!e->protos[protos[k]] || !duk_is_object(ctx, -1))
+            return duk_error(ctx, DUK_ERR_ERROR, "vrml_objects.js lacks a constructor");
+    if (!e->make_mf || !e->make_node)
         return duk_error(ctx, DUK_ERR_ERROR, "vrml_objects.js lacks __vrml_mf or __vrml_node");
+    return 0;
+}
+
+JsEngine *js_engine_new(const JsLimits *limits)
+{
+    JsEngine *e = calloc(1, sizeof *e);
+    if (!e)
+        return NULL;
+    e->limits = *limits;
+    e->limits.memory = SIZE_MAX; /* the shared objects are ours */
+    e->ctx = duk_create_heap(heap_alloc, heap_realloc, heap_free, e, heap_fatal);
+    if (!e->ctx) {
+        free(e);
+        return NULL;
+    }
+    if (duk_safe_call(e->ctx, setup_shared, e, 0, 1) != DUK_EXEC_SUCCESS) {
+        fprintf(stderr, "vrml: vrml_objects.js: %s\n", duk_safe_to_string(e->ctx, -1));
+        js_engine_free(e);
+        return NULL;
+    }
+    duk_pop(e->ctx);
+    e->limits.memory = limits->memory;
+    return e;
+}
+
+void js_engine_free(JsEngine *e)
+{
+    if (!e)
+        return;
+    if (e->ctx)
+        duk_destroy_heap(e->ctx);
+    free(e);
+}
+
+void js_engine_set_limits(JsEngine *e, double timeout, size_t memory)
+{
+    e->limits.timeout = timeout;
+    e->limits.memory = memory;
+}
+
+size_t js_engine_memory(const JsEngine *e) { return e->used; }
+
+/* The new thread's own global object, inheriting the shared one, with
+ * its own Math (for its own Math.random) and its slots. */
+static duk_ret_t setup_script(duk_context *ctx, void *udata)
+{
+    JsScript *s = udata;
+    duk_push_object(ctx);
+    duk_idx_t g = duk_get_top_index(ctx);
+    duk_push_global_object(ctx); /* still the shared one */
+    duk_get_prop_string(ctx, -1, "Math");
+    duk_push_object(ctx);
+    duk_insert(ctx, -2);
+    duk_set_prototype(ctx, -2); /* its Math inherits the shared Math */
+    put_native(ctx, -1, "random", random_call, 0, 0);
+    duk_put_prop_string(ctx, g, "Math");
+    duk_set_prototype(ctx, g); /* its global inherits the shared one */
+    duk_push_array(ctx);
+    s->slots = duk_get_heapptr(ctx, -1);
+    duk_put_prop_string(ctx, g, "\xff" "slots"); /* kept alive by the global */
+    duk_set_global_object(ctx);
     return 0;
 }
 
@@ -907,7 +932,7 @@ static duk_ret_t new_thread(duk_context *main, void *udata)
 {
     JsScript *s = udata;
     duk_push_heap_stash(main);
-    duk_push_thread_new_globalenv(main);
+    duk_push_thread(main);
     s->ctx = duk_get_context(main, -1);
     duk_put_prop_index(main, -2, s->stash_index);
     return 0;
@@ -939,6 +964,15 @@ JsScript *js_script_new(JsEngine *e, const JsHooks *hooks, void *user, JsError *
     return s;
 }
 
+static void drop_read(JsScript *s)
+{
+    for (int k = 0; k < s->nslots; k++)
+        if (s->have[k]) {
+            value_free(&s->out[k]);
+            s->have[k] = false;
+        }
+}
+
 void js_script_free(JsScript *s)
 {
     if (!s)
@@ -947,9 +981,13 @@ void js_script_free(JsScript *s)
     duk_push_heap_stash(main);
     duk_del_prop_index(main, -1, s->stash_index);
     duk_pop(main);
+    drop_read(s);
     for (int k = 0; k < s->nslots; k++)
         free(s->slot_names[k]);
     free(s->slot_names);
+    free(s->watch);
+    free(s->out);
+    free(s->have);
     free(s->slot_types);
     free(s->assigned);
     free(s->name);
@@ -989,28 +1027,37 @@ static duk_ret_t declare_job(duk_context *ctx, void *udata)
     return 0;
 }
 
-int js_script_declare(JsScript *s, const char *name, ValueType type, const Value *v)
+static bool grow_slots(JsScript *s)
 {
-    if (s->nslots == s->slot_cap) {
-        int cap = s->slot_cap ? s->slot_cap * 2 : 8;
-        ValueType *t = realloc(s->slot_types, (size_t)cap * sizeof *t);
-        if (t)
-            s->slot_types = t;
-        char **n = realloc(s->slot_names, (size_t)cap * sizeof *n);
-        if (n)
-            s->slot_names = n;
-        bool *a = realloc(s->assigned, (size_t)cap * sizeof *a);
-        if (a)
-            s->assigned = a;
-        if (!t || !n || !a)
-            return -1;
-        s->slot_cap = cap;
-    }
+    int cap = s->slot_cap ? s->slot_cap * 2 : 8;
+#define GROW_SLOTS(a)                                        \
+    do {                                                     \
+        void *p = realloc(s->a, (size_t)cap * sizeof *s->a); \
+        if (!p)                                              \
+            return false;                                    \
+        s->a = p;                                            \
+    } while (0)
+    GROW_SLOTS(slot_types);
+    GROW_SLOTS(slot_names);
+    GROW_SLOTS(assigned);
+    GROW_SLOTS(watch);
+    GROW_SLOTS(out);
+    GROW_SLOTS(have);
+#undef GROW_SLOTS
+    s->slot_cap = cap;
+    return true;
+}
+
+int js_script_declare(JsScript *s, const char *name, ValueType type, const Value *v, bool watch)
+{
+    if (s->nslots == s->slot_cap && !grow_slots(s))
+        return -1;
     int slot = s->nslots;
     if (!(s->slot_names[slot] = str_dup(name)))
         return -1;
     s->slot_types[slot] = type;
-    s->assigned[slot] = false;
+    s->assigned[slot] = s->have[slot] = false;
+    s->watch[slot] = watch;
     s->nslots++;
     Job j = { .s = s, .slot = slot, .v = v, .name = name };
     if (!run(s, declare_job, &j, NULL)) {
@@ -1064,6 +1111,17 @@ static duk_ret_t call_job(duk_context *ctx, void *udata)
     } else {
         duk_call(ctx, 0);
     }
+    /* what the binding will read (js_script_slot), read now, in this
+     * same protected call */
+    JsScript *s = j->s;
+    duk_push_heapptr(ctx, s->slots);
+    for (int k = 0; k < s->nslots; k++) {
+        if (!s->assigned[k] && !s->watch[k])
+            continue;
+        duk_get_prop_index(ctx, -1, (duk_uarridx_t)k);
+        s->have[k] = get_value(s, ctx, -1, s->slot_types[k], &s->out[k], j->why, sizeof j->why);
+        duk_pop(ctx);
+    }
     return 0;
 }
 
@@ -1086,13 +1144,22 @@ static duk_ret_t slot_job(duk_context *ctx, void *udata)
 
 bool js_script_slot(JsScript *s, int slot, Value *out)
 {
+    if (s->have[slot]) {
+        *out = s->out[slot];
+        s->have[slot] = false;
+        return true;
+    }
     Job j = { .s = s, .slot = slot, .out = out };
     return run(s, slot_job, &j, NULL) && j.found;
 }
 
 bool js_script_assigned(const JsScript *s, int slot) { return s->assigned[slot]; }
 
-void js_script_clear_assigned(JsScript *s) { memset(s->assigned, 0, (size_t)s->nslots * sizeof *s->assigned); }
+void js_script_clear_assigned(JsScript *s)
+{
+    memset(s->assigned, 0, (size_t)s->nslots * sizeof *s->assigned);
+    drop_read(s);
+}
 
 static duk_ret_t set_slot_job(duk_context *ctx, void *udata)
 {

@@ -87,8 +87,10 @@ void js_script_seed(JsScript *s, uint64_t seed);
 
 /* A field or eventOut of the Script as the global variable `name`,
  * starting as v; the slot number returned (declaration order from 0),
- * -1 when out of memory. */
-int js_script_declare(JsScript *s, const char *name, ValueType type, const Value *v);
+ * -1 when out of memory. A slot is read at the end of each call where
+ * it was assigned, or always when watch is set (an object the script
+ * may change in place), for js_script_slot. */
+int js_script_declare(JsScript *s, const char *name, ValueType type, const Value *v, bool watch);
 /* Runs the script's code (its top level: function declarations...). */
 bool js_script_compile(JsScript *s, const char *source, size_t size, const char *name, JsError *err);
 bool js_script_has_function(JsScript *s, const char *name);
@@ -96,8 +98,8 @@ bool js_script_has_function(JsScript *s, const char *name);
  * when value is NULL. JS_NO_FUNCTION when there is none. */
 JsStatus js_script_call(JsScript *s, const char *name, const Value *value, double timestamp, JsError *err);
 
-/* A slot's value now, as its VRML type (the script may have changed the
- * object in place); false when out of memory or it no longer converts. */
+/* A slot's value after the last call (or now), as its VRML type; false
+ * when out of memory or it no longer converts. */
 bool js_script_slot(JsScript *s, int slot, Value *out);
 /* Whether the slot was assigned since the last js_script_clear_assigned. */
 bool js_script_assigned(const JsScript *s, int slot);

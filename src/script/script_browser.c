@@ -58,9 +58,20 @@ static void warn_direct(ScriptNode *sn, const char *what)
     script_warning(sn->host, sn, "%s with directOutput FALSE (4.12.10.10 says it must not); obeyed", what);
 }
 
-/* An event the call sends when it returns (value moved in). */
+/* An event the call sends when it returns (value moved in). C.5.2: an
+ * eventIn assigned again in the same call sends one event, the last
+ * value, in the place of the first. */
 static void add_write(ScriptNode *sn, Node *to, int field, Value *v)
 {
+    for (size_t k = 0; k < sn->nwrites; k++) {
+        DirectWrite *d = &sn->writes[k];
+        if (d->to == to && d->field == field) {
+            value_free(&d->value);
+            d->value = *v;
+            value_init(v, v->type);
+            return;
+        }
+    }
     if (!GROW(sn->writes, sn->writes_cap, sn->nwrites + 1, 4)) {
         script_error(sn->host, sn, "directOutput", "out of memory: an event was lost", 0);
         value_free(v);

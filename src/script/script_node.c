@@ -177,6 +177,11 @@ static uint64_t splitmix(uint64_t x)
     return x ^ (x >> 31);
 }
 
+static bool is_scalar(ValueType t)
+{
+    return t == VT_SFBool || t == VT_SFInt32 || t == VT_SFFloat || t == VT_SFTime || t == VT_SFString;
+}
+
 /* Its global environment, fields and eventOuts, then its code. */
 void script_load(ScriptNode *sn)
 {
@@ -205,8 +210,11 @@ void script_load(ScriptNode *sn)
     bool ok = true;
     for (int k = t->standard_fields; ok && k < t->field_count; k++) {
         const FieldDef *f = &t->fields[k];
+        /* what send_outputs reads unassigned: eventOuts changed in place,
+         * node fields (the world must know what the Script holds) */
+        bool watch = f->access == ACC_EVENTOUT ? !is_scalar(f->type) : f->type == VT_SFNode || f->type == VT_MFNode;
         if (f->access == ACC_FIELD || f->access == ACC_EVENTOUT)
-            ok = (sn->slot[k] = js_script_declare(sn->js, f->name, f->type, &n->values[k])) >= 0;
+            ok = (sn->slot[k] = js_script_declare(sn->js, f->name, f->type, &n->values[k], watch)) >= 0;
     }
     char name[300];
     snprintf(name, sizeof name, "Script %s", world_label(h->world, n));
@@ -228,10 +236,6 @@ void script_load(ScriptNode *sn)
 
 /* ---- Calls ---- */
 
-static bool is_scalar(ValueType t)
-{
-    return t == VT_SFBool || t == VT_SFInt32 || t == VT_SFFloat || t == VT_SFTime || t == VT_SFString;
-}
 
 static void drop_writes(ScriptNode *sn)
 {

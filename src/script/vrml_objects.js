@@ -1,6 +1,6 @@
 /*
  * vrml_objects.js -- ECMAScript definitions of the VRML97 Annex C.6 field
- * objects (SFColor, SFVec2f, SFVec3f, SFRotation, SFImage, SFNode, the ten
+ * objects (SFColor, SFVec2f, SFVec3f, SFRotation, SFImage, SFNode, the nine
  * MF types and VrmlMatrix).
  *
  * Evaluated once, as a plain program, in every Script's global environment
@@ -196,9 +196,9 @@
 
     function SFColor(r, g, b) {
         if (!(this instanceof SFColor)) return new SFColor(r, g, b);
-        this.r = r === undefined ? 0 : num(r, 'SFColor constructor: r');
-        this.g = g === undefined ? 0 : num(g, 'SFColor constructor: g');
-        this.b = b === undefined ? 0 : num(b, 'SFColor constructor: b');
+        this.r = typeof r === 'number' ? r : r === undefined ? 0 : num(r, 'SFColor constructor: r');
+        this.g = typeof g === 'number' ? g : g === undefined ? 0 : num(g, 'SFColor constructor: g');
+        this.b = typeof b === 'number' ? b : b === undefined ? 0 : num(b, 'SFColor constructor: b');
     }
     SFCTOR.SFColor = SFColor;
     setType(SFColor.prototype, 'SFColor');
@@ -247,8 +247,8 @@
 
     function SFVec2f(x, y) {
         if (!(this instanceof SFVec2f)) return new SFVec2f(x, y);
-        this.x = x === undefined ? 0 : num(x, 'SFVec2f constructor: x');
-        this.y = y === undefined ? 0 : num(y, 'SFVec2f constructor: y');
+        this.x = typeof x === 'number' ? x : x === undefined ? 0 : num(x, 'SFVec2f constructor: x');
+        this.y = typeof y === 'number' ? y : y === undefined ? 0 : num(y, 'SFVec2f constructor: y');
     }
     SFCTOR.SFVec2f = SFVec2f;
     setType(SFVec2f.prototype, 'SFVec2f');
@@ -290,9 +290,9 @@
 
     function SFVec3f(x, y, z) {
         if (!(this instanceof SFVec3f)) return new SFVec3f(x, y, z);
-        this.x = x === undefined ? 0 : num(x, 'SFVec3f constructor: x');
-        this.y = y === undefined ? 0 : num(y, 'SFVec3f constructor: y');
-        this.z = z === undefined ? 0 : num(z, 'SFVec3f constructor: z');
+        this.x = typeof x === 'number' ? x : x === undefined ? 0 : num(x, 'SFVec3f constructor: x');
+        this.y = typeof y === 'number' ? y : y === undefined ? 0 : num(y, 'SFVec3f constructor: y');
+        this.z = typeof z === 'number' ? z : z === undefined ? 0 : num(z, 'SFVec3f constructor: z');
     }
     SFCTOR.SFVec3f = SFVec3f;
     setType(SFVec3f.prototype, 'SFVec3f');
@@ -400,13 +400,13 @@
                 return;
             }
             this.x = Number(axis.x); this.y = Number(axis.y); this.z = Number(axis.z);
-            this.angle = b === undefined ? 0 : num(b, 'SFRotation constructor: angle');
+            this.angle = typeof b === 'number' ? b : b === undefined ? 0 : num(b, 'SFRotation constructor: angle');
             return;
         }
-        this.x = a === undefined ? 0 : num(a, 'SFRotation constructor: x');
+        this.x = typeof a === 'number' ? a : a === undefined ? 0 : num(a, 'SFRotation constructor: x');
         this.y = b === undefined ? 1 : num(b, 'SFRotation constructor: y');
-        this.z = c === undefined ? 0 : num(c, 'SFRotation constructor: z');
-        this.angle = d === undefined ? 0 : num(d, 'SFRotation constructor: angle');
+        this.z = typeof c === 'number' ? c : c === undefined ? 0 : num(c, 'SFRotation constructor: z');
+        this.angle = typeof d === 'number' ? d : d === undefined ? 0 : num(d, 'SFRotation constructor: angle');
     }
     SFCTOR.SFRotation = SFRotation;
     setType(SFRotation.prototype, 'SFRotation');
@@ -604,7 +604,7 @@
         return new Proxy(b, T.handler);
     }
 
-    /* Shared body of the ten MF constructors. */
+    /* Shared body of the nine MF constructors. */
     function mfConstruct(T, args) {
         var src = args, n, i, b = [];
         if (args.length === 1 && isObj(args[0])) {

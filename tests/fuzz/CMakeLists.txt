@@ -1,5 +1,7 @@
 # libFuzzer targets: the parser and the canonical writer (fuzz_parser.c);
 # the event model and the geometry builders after a parse (fuzz_world.c);
+# Script nodes running random code (fuzz_script.c, seeded from
+# script_seeds/);
 # and the ctests that run each for a bounded time (run_fuzz.sh).
 #
 # Added from tests/CMakeLists.txt when -DVRML_FUZZ=ON and the compiler is
@@ -25,7 +27,8 @@ set(VRML_FUZZ_SECONDS 60 CACHE STRING "How long each fuzz ctest fuzzes")
 file(GLOB VRML_FUZZ_LIB_SOURCES CONFIGURE_DEPENDS
      "${PROJECT_SOURCE_DIR}/src/core/*.c"
      "${PROJECT_SOURCE_DIR}/src/events/*.c"
-     "${PROJECT_SOURCE_DIR}/src/nodes/*.c")
+     "${PROJECT_SOURCE_DIR}/src/nodes/*.c"
+     "${PROJECT_SOURCE_DIR}/src/script/*.c")
 set(VRML_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined
     -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
 
@@ -35,15 +38,20 @@ set(VRML_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined
 # sources are inflated) could otherwise make 64 MB of world.
 # fuzzing time, plus loading the seeds and libFuzzer's own shutdown
 math(EXPR VRML_FUZZ_TEST_TIMEOUT "${VRML_FUZZ_SECONDS} + 120")
-foreach(target fuzz_parser fuzz_world)
+foreach(target fuzz_parser fuzz_world fuzz_script)
   add_executable(${target} ${target}.c ${VRML_FUZZ_LIB_SOURCES})
   target_compile_options(${target} PRIVATE ${VRML_FUZZ_FLAGS})
   target_compile_definitions(${target} PRIVATE SCENE_MAX_EXPANDED_NODES=100000 "PARSE_MAX_INPUT=(8LL << 20)")
   target_link_options(${target} PRIVATE ${VRML_FUZZ_FLAGS})
-  target_link_libraries(${target} PRIVATE ZLIB::ZLIB m)
+  # the engine itself (Duktape) and the Annex C objects, uninstrumented
+  target_link_libraries(${target} PRIVATE vrml_duktape vrml_objects_js ZLIB::ZLIB m)
+  set(seeds ${VRML_FUZZ_CORPUS})
+  if(target STREQUAL fuzz_script)
+    set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/script_seeds)
+  endif()
   add_test(NAME ${target}_${VRML_FUZZ_SECONDS}s
     COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh"
-            "$<TARGET_FILE:${target}>" "${VRML_FUZZ_CORPUS}"
+            "$<TARGET_FILE:${target}>" "${seeds}"
             "${CMAKE_CURRENT_SOURCE_DIR}/vrml.dict" "${VRML_FUZZ_SECONDS}")
   set_tests_properties(${target}_${VRML_FUZZ_SECONDS}s PROPERTIES
     TIMEOUT ${VRML_FUZZ_TEST_TIMEOUT}

@@ -86,7 +86,7 @@ static void show_difference(const char *a, size_t alen, const char *b, size_t bl
 
 /* ---- the target ---------------------------------------------------------- */
 
-static const ParseOptions hermetic = { &loader_none };
+static const ParseOptions hermetic = { .loader = &loader_none };
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

@@ -35,7 +35,7 @@ static void mesh_every_geometry(const Scene *s)
     }
 }
 
-static const ParseOptions hermetic = { &loader_none };
+static const ParseOptions hermetic = { .loader = &loader_none };
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

@@ -4,7 +4,7 @@
 # Usage: run_fuzz.sh FUZZER CORPUS_DIR DICT [SECONDS]
 #
 #   FUZZER      the fuzz_parser binary
-#   CORPUS_DIR  read only: every .wrl/.wrz/.gz file under it is a seed
+#   CORPUS_DIR  read only: every .wrl/.wrz/.gz/.js file under it is a seed
 #               (gzip ones are decompressed, since the target parses bytes
 #               as they are in memory and does not inflate them)
 #   DICT        the libFuzzer dictionary (tests/fuzz/vrml.dict)
@@ -55,7 +55,7 @@ mkdir "$work/corpus" "$work/artifacts" || exit 2
 
 # ---- seeds -------------------------------------------------------------
 n=0
-find "$corpus" -type f \( -iname '*.wrl' -o -iname '*.wrz' -o -iname '*.gz' \) \
+find "$corpus" -type f \( -iname '*.wrl' -o -iname '*.wrz' -o -iname '*.gz' -o -iname '*.js' \) \
     > "$work/seeds.txt" || exit 2
 while IFS= read -r f; do
     n=$((n + 1))
