@@ -41,6 +41,8 @@ add_test(NAME timeline_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/events/timelin
          $<TARGET_FILE:vrml> ${CMAKE_CURRENT_SOURCE_DIR}/events)
 add_test(NAME corpus_trace COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus_trace.sh
          $<TARGET_FILE:vrml> ${CORPUS} ${CORPUS_SECONDS}0)
+add_test(NAME corpus_scripts COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus_scripts.sh
+         $<TARGET_FILE:vrml> ${CORPUS} ${CMAKE_CURRENT_SOURCE_DIR}/corpus_script_errors.tsv ${CORPUS_SECONDS}0)
 # The frame plan: the GL library's CPU part, run without a context.
 add_executable(test_plan test_plan.c)
 target_link_libraries(test_plan PRIVATE vrml_gl PkgConfig::CMOCKA)

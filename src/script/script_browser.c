@@ -254,8 +254,10 @@ static bool create_from_url(ScriptNode *sn, Value *args, char *why, size_t whyn)
         Scene *scene = world_scene(world_of(sn));
         Scene *from = found ? vrml_parse(scene->registry, found, &po, &d) : NULL;
         free(found);
-        if (!from && d.count)
+        if (!from && d.count && d.items[0].line > 1)
             snprintf(fail, sizeof fail, "line %d: %s", d.items[0].line, d.items[0].message);
+        else if (!from && d.count) /* it could not be read */
+            snprintf(fail, sizeof fail, "%s", d.items[0].message);
         diag_free(&d);
         Value roots;
         if (!from) {

@@ -4,7 +4,8 @@
 # must print exactly NAME.expected, the trace worked out by hand from the
 # spec, and print it byte for byte the same on a second run. Its stderr
 # must be empty, or NAME.stderr where there is one (the warnings for what
-# the runtime does not implement yet), file names relative to DIR.
+# the runtime does not implement yet), file names relative to DIR (DIR/
+# is cut wherever it stands).
 #   run_golden.sh VRML DIR
 set -u
 vrml=$1 dir=$2
@@ -19,7 +20,7 @@ for w in "$dir"/*.wrl; do
   rc=$?
   want_err=/dev/null
   [ -f "$dir/$name.stderr" ] && want_err=$dir/$name.stderr
-  if [ $rc != 0 ] || ! sed "s|^$dir/||" "$tmp/err" | cmp -s - "$want_err"; then
+  if [ $rc != 0 ] || ! sed "s|$dir/||g" "$tmp/err" | cmp -s - "$want_err"; then
     echo "FAIL $name: exit status $rc, or stderr is not as expected ($want_err):"; cat "$tmp/err"; fail=$((fail + 1)); continue
   fi
   "$vrml" trace "$w" "${args[@]}" > "$tmp/again" 2>/dev/null
