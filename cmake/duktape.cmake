@@ -1,12 +1,13 @@
 # Duktape (ECMAScript for Script nodes), compiled from the source Debian's
-# duktape-dev installs, with two changes to its duk_config.h (DESIGN 9):
+# duktape-dev installs, with these changes to its duk_config.h (DESIGN 9):
 # the execution-timeout check on (the prebuilt library has it compiled
-# out), so a script that never returns is stopped, and Date.now() reading
-# the world's clock (src/script/js_duktape.c), so traces stay
-# byte-identical.
+# out), so a script that never returns is stopped; Date.now() reading the
+# world's clock (src/script/js_duktape.c) and local time as UTC, so
+# traces stay byte-identical. (Finalizers cannot be compiled out of the
+# prepared source; js_duktape.c removes the Duktape object, their way in.)
 find_path(DUKTAPE_SOURCE_DIR duktape.c PATHS /usr/share/duktape NO_DEFAULT_PATH REQUIRED)
 file(READ ${DUKTAPE_SOURCE_DIR}/duk_config.h DUK_CONFIG)
-foreach(option EXEC_TIMEOUT_CHECK INTERRUPT_COUNTER DATE_GET_NOW)
+foreach(option EXEC_TIMEOUT_CHECK INTERRUPT_COUNTER DATE_GET_NOW DATE_GET_LOCAL_TZOFFSET)
   string(FIND "${DUK_CONFIG}" "#undef DUK_USE_${option}\n" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "duk_config.h has no '#undef DUK_USE_${option}' to replace")
@@ -16,6 +17,9 @@ string(REPLACE "#undef DUK_USE_EXEC_TIMEOUT_CHECK\n"
   "struct duk_hthread;\nextern int vrml_js_timed_out(void *udata);\nextern double vrml_js_date_now(struct duk_hthread *ctx);\n#define DUK_USE_EXEC_TIMEOUT_CHECK(udata) vrml_js_timed_out(udata)\n"
   DUK_CONFIG "${DUK_CONFIG}")
 string(REPLACE "#undef DUK_USE_INTERRUPT_COUNTER\n" "#define DUK_USE_INTERRUPT_COUNTER\n" DUK_CONFIG "${DUK_CONFIG}")
+# Local time is UTC, so that a Date's text is the same on every machine.
+string(REPLACE "#undef DUK_USE_DATE_GET_LOCAL_TZOFFSET\n" "#define DUK_USE_DATE_GET_LOCAL_TZOFFSET(d) 0\n"
+  DUK_CONFIG "${DUK_CONFIG}")
 string(REPLACE "#undef DUK_USE_DATE_GET_NOW\n" "#define DUK_USE_DATE_GET_NOW(ctx) vrml_js_date_now(ctx)\n"
   DUK_CONFIG "${DUK_CONFIG}")
 set(DUKTAPE_DIR ${CMAKE_BINARY_DIR}/duktape)

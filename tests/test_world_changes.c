@@ -195,8 +195,7 @@ static void test_release_inside_a_cascade(void **state)
 {
     (void)state;
     Run r;
-    start(&r, "#VRML V2.0 utf8\nDEF S Script { eventIn SFBool go }\n");
-    ((NodeType *)world_find(r.w, "S")->type)->behaviour = &releaser;
+    start_with(&r, "#VRML V2.0 utf8\nDEF S Script { eventIn SFBool go }\n", "S", &releaser);
     sim_clock_set(&r.clock, 0.0);
     world_tick(r.w);
     absorb(&r,
@@ -286,9 +285,8 @@ static void test_release_from_a_binding(void **state)
 {
     (void)state;
     Run r;
-    start(&r, "#VRML V2.0 utf8\nDEF V1 Viewpoint {}\nDEF S Script { eventIn SFBool go }\n"
-              "ROUTE V1.isBound TO S.go\n");
-    ((NodeType *)world_find(r.w, "S")->type)->behaviour = &releaser;
+    start_with(&r, "#VRML V2.0 utf8\nDEF V1 Viewpoint {}\nDEF S Script { eventIn SFBool go }\n"
+                   "ROUTE V1.isBound TO S.go\n", "S", &releaser);
     Value roots;
     absorb(&r, "#VRML V2.0 utf8\nDEF V2 Viewpoint {}\n", &roots);
     Node *v2 = world_find(r.w, "V2");

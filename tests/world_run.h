@@ -8,6 +8,7 @@
 #include "../src/events/world.h"
 
 #include <stdlib.h>
+#include <string.h>
 
 typedef struct {
     Parsed p;
@@ -18,16 +19,25 @@ typedef struct {
     FILE *trace;
 } Run;
 
-static inline void start(Run *r, const char *text)
+/* The world of text, the node DEF'd `name` given behaviour b (its own
+ * type's: a Script's) before the world starts, when name is not NULL. */
+static inline void start_with(Run *r, const char *text, const char *name, const NodeBehaviour *b)
 {
     parsed_text(&r->p, text);
     assert_non_null(r->p.scene);
+    for (size_t k = 0; name && k < r->p.scene->node_count; k++) {
+        Node *n = r->p.scene->nodes[k];
+        if (n && n->name && strcmp(n->name, name) == 0)
+            ((NodeType *)n->type)->behaviour = b;
+    }
     sim_clock_init(&r->clock, 0.0);
     r->w = world_new(r->p.scene, &r->clock.base);
     assert_non_null(r->w);
     r->trace = open_memstream(&r->out, &r->len);
     world_set_trace(r->w, r->trace);
 }
+
+static inline void start(Run *r, const char *text) { start_with(r, text, NULL, NULL); }
 
 static inline const char *trace_text(Run *r)
 {

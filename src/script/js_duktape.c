@@ -37,7 +37,8 @@ struct JsEngine {
     void *protos[VT_COUNT];    /* heap pointers: SF prototypes */
     void *make_mf;             /* __vrml_mf */
     void *make_node;           /* __vrml_node */
-    unsigned next_script;      /* heap stash index of the next thread */
+    JsScript **scripts;        /* by number (heap stash index); NULL */
+    size_t nscripts, scripts_cap; /* for those freed */
 };
 
 struct JsScript {
@@ -302,21 +303,27 @@ static void push_value(JsScript *s, duk_context *ctx, const Value *v)
 /* ---- Values: JS -> VRML ---- */
 
 /* The __type of the value at idx ("" when none). */
-static const char *type_tag(duk_context *ctx, duk_idx_t idx)
+typedef struct { char s[16]; } Tag;
+
+/* The __type of the value at idx ("" when none), copied: a getter may
+ * have made the string, which goes with the pop. */
+static Tag type_tag(duk_context *ctx, duk_idx_t idx)
 {
+    Tag tag = { "" };
     if (!duk_is_object(ctx, idx))
-        return "";
+        return tag;
     get_key(ctx, idx, "__type");
-    const char *t = duk_is_string(ctx, -1) ? duk_get_string(ctx, -1) : "";
+    if (duk_is_string(ctx, -1))
+        snprintf(tag.s, sizeof tag.s, "%s", duk_get_string(ctx, -1));
     duk_pop(ctx);
-    return t; /* interned, kept alive by the prototype */
+    return tag;
 }
 
-static const char *js_type_name(duk_context *ctx, duk_idx_t idx)
+static const char *js_type_name(duk_context *ctx, duk_idx_t idx, Tag *tag)
 {
-    const char *tag = type_tag(ctx, idx);
-    if (*tag)
-        return tag;
+    *tag = type_tag(ctx, idx);
+    if (*tag->s)
+        return tag->s;
     switch (duk_get_type(ctx, idx)) {
     case DUK_TYPE_UNDEFINED: return "undefined";
     case DUK_TYPE_NULL: return "null";
@@ -358,7 +365,7 @@ static int32_t to_int32(double d)
 static bool get_floats(duk_context *ctx, duk_idx_t idx, ValueType t, float *f)
 {
     int n = value_type_float_count(t);
-    bool tagged = strcmp(type_tag(ctx, idx), value_type_name(t)) == 0;
+    bool tagged = strcmp(type_tag(ctx, idx).s, value_type_name(t)) == 0;
     if (!tagged && !(duk_is_array(ctx, idx) && duk_get_length(ctx, idx) == (duk_size_t)n))
         return false;
     for (int k = 0; k < n; k++) {
@@ -377,7 +384,7 @@ static Node *get_node(JsScript *s, duk_context *ctx, duk_idx_t idx, bool *ok)
     *ok = true;
     if (duk_is_null_or_undefined(ctx, idx))
         return NULL;
-    if (strcmp(type_tag(ctx, idx), "SFNode") != 0) {
+    if (strcmp(type_tag(ctx, idx).s, "SFNode") != 0) {
         *ok = false;
         return NULL;
     }
@@ -392,14 +399,14 @@ static bool get_mf(JsScript *s, duk_context *ctx, duk_idx_t idx, ValueType t, Va
     ValueType et = value_type_element(t);
     idx = duk_normalize_index(ctx, idx);
     duk_idx_t top = duk_get_top(ctx);
-    const char *tag = type_tag(ctx, idx);
-    if (strcmp(tag, value_type_name(t)) == 0) {
+    Tag tag = type_tag(ctx, idx);
+    if (strcmp(tag.s, value_type_name(t)) == 0) {
         get_key(ctx, idx, "__backing");
         idx = duk_get_top_index(ctx);
     } else if (!duk_is_array(ctx, idx)) {
         /* one element of the MF's type, or a string for an MFString */
         Value one;
-        if ((et == VT_SFString && !duk_is_string(ctx, idx)) || (et != VT_SFString && !*tag) ||
+        if ((et == VT_SFString && !duk_is_string(ctx, idx)) || (et != VT_SFString && !*tag.s) ||
             !get_value(s, ctx, idx, et, &one, why, whyn))
             return false;
         value_init(out, t);
@@ -421,7 +428,16 @@ static bool get_mf(JsScript *s, duk_context *ctx, duk_idx_t idx, ValueType t, Va
     }
     size_t count = duk_get_length(ctx, idx);
     size_t es = value_mf_element_size(t);
+    JsEngine *e = s->e;
     value_init(out, t);
+    /* the copy counts against the scripts' memory cap, as a JS array
+     * would (a sparse array's length can be 2^32) */
+    if (count > (e->limits.memory - (e->used < e->limits.memory ? e->used : e->limits.memory)) / es) {
+        e->over_memory = true;
+        snprintf(why, whyn, "%s of %zu elements: past the scripts' memory cap", value_type_name(t), count);
+        duk_set_top(ctx, top);
+        return false;
+    }
     if (count && !(out->u.mf.data = calloc(count, es))) {
         snprintf(why, whyn, "out of memory");
         duk_set_top(ctx, top);
@@ -430,6 +446,12 @@ static bool get_mf(JsScript *s, duk_context *ctx, duk_idx_t idx, ValueType t, Va
     out->u.mf.count = count;
     int nf = value_type_float_count(et);
     for (size_t k = 0; k < count; k++) {
+        if ((k & 4095) == 4095 && vrml_js_timed_out(e)) {
+            snprintf(why, whyn, "timed out");
+            duk_set_top(ctx, top);
+            value_free(out);
+            return false;
+        }
         duk_get_prop_index(ctx, idx, (duk_uarridx_t)k);
         bool ok = true;
         double d = 0;
@@ -454,7 +476,7 @@ static bool get_mf(JsScript *s, duk_context *ctx, duk_idx_t idx, ValueType t, Va
             ok = get_floats(ctx, -1, et, (float *)out->u.mf.data + k * (size_t)nf);
         }
         if (!ok) {
-            snprintf(why, whyn, "element %zu of %s is %s, not %s", k, value_type_name(t), js_type_name(ctx, -1),
+            snprintf(why, whyn, "element %zu of %s is %s, not %s", k, value_type_name(t), js_type_name(ctx, -1, &tag),
                      value_type_name(et));
             duk_set_top(ctx, top);
             value_free(out);
@@ -481,20 +503,22 @@ static bool get_image(JsScript *s, duk_context *ctx, duk_idx_t idx, Value *out, 
         snprintf(why, whyn, "SFImage of %d x %d, %d components", dims[0], dims[1], dims[2]);
         return false;
     }
-    Value px;
+    /* the pixels are read into out itself (as an MFInt32 until they are
+     * an image), so that out can be freed whatever happens midway */
     get_key(ctx, idx, "array");
-    bool ok = get_mf(s, ctx, -1, VT_MFInt32, &px, why, whyn);
+    bool ok = get_mf(s, ctx, -1, VT_MFInt32, out, why, whyn);
     duk_pop(ctx);
     if (!ok)
         return false;
     size_t want = (size_t)dims[0] * (size_t)dims[1];
-    if (px.u.mf.count != want) {
-        snprintf(why, whyn, "SFImage array has %zu pixels for %d x %d", px.u.mf.count, dims[0], dims[1]);
-        value_free(&px);
+    if (out->u.mf.count != want) {
+        snprintf(why, whyn, "SFImage array has %zu pixels for %d x %d", out->u.mf.count, dims[0], dims[1]);
+        value_free(out);
         return false;
     }
+    uint32_t *pixels = out->u.mf.data;
     value_init(out, VT_SFImage);
-    out->u.img = (Image){ dims[0], dims[1], dims[2], px.u.mf.data };
+    out->u.img = (Image){ dims[0], dims[1], dims[2], pixels };
     return true;
 }
 
@@ -531,36 +555,97 @@ static bool get_value(JsScript *s, duk_context *ctx, duk_idx_t idx, ValueType t,
         ok = get_floats(ctx, idx, t, out->u.v);
         break;
     case VT_SFImage:
-        if (strcmp(type_tag(ctx, idx), "SFImage") != 0)
+        if (strcmp(type_tag(ctx, idx).s, "SFImage") != 0)
             ok = false;
         else
             return get_image(s, ctx, idx, out, why, whyn);
         break;
     default:
         if (duk_is_null_or_undefined(ctx, idx) || !duk_is_object(ctx, idx) ||
-            (!duk_is_array(ctx, idx) && !*type_tag(ctx, idx) && value_type_element(t) != VT_SFString)) {
+            (!duk_is_array(ctx, idx) && !*type_tag(ctx, idx).s && value_type_element(t) != VT_SFString)) {
             ok = false;
             break;
         }
+        *why = '\0';
         if (get_mf(s, ctx, idx, t, out, why, whyn))
             return true;
-        if (strncmp(why, "element", 7) == 0 || strcmp(why, "out of memory") == 0)
+        if (*why) /* it said why */
             return false;
         ok = false;
         break;
     }
     if (!ok) {
         value_free(out);
-        snprintf(why, whyn, "%s is not %s", js_type_name(ctx, idx), value_type_name(t));
+        Tag tag;
+        snprintf(why, whyn, "%s is not %s", js_type_name(ctx, idx, &tag), value_type_name(t));
     }
     return ok;
 }
 
+/* A conversion inside a protected call of its own: a getter or toString
+ * the script wrote may throw (or time out) midway, and out is freed
+ * then, not lost. The value converted is the one at idx. */
+typedef struct {
+    JsScript *s;
+    ValueType t;
+    Value *out;
+    char *why;
+    size_t whyn;
+    bool ok;
+} Conversion;
+
+/* (A safe call's function works on its caller's value stack frame: its
+ * argument is the top value, not index 0.) */
+static duk_ret_t convert_job(duk_context *ctx, void *udata)
+{
+    Conversion *c = udata;
+    c->ok = get_value(c->s, ctx, duk_get_top_index(ctx), c->t, c->out, c->why, c->whyn);
+    return 0;
+}
+
+static bool convert(JsScript *s, duk_context *ctx, duk_idx_t idx, ValueType t, Value *out, char *why, size_t whyn)
+{
+    Conversion c = { s, t, out, why, whyn, false };
+    *why = '\0';
+    value_init(out, t);
+    duk_dup(ctx, idx);
+    if (duk_safe_call(ctx, convert_job, &c, 1, 1) != DUK_EXEC_SUCCESS) {
+        value_free(out);
+        value_init(out, t);
+        snprintf(why, whyn, "%s", s->e->timed_out ? "timed out" : duk_safe_to_string(ctx, -1));
+        c.ok = false;
+    }
+    duk_pop(ctx);
+    return c.ok;
+}
+
+/* Pushes v in a protected call, so that v can be freed if that throws
+ * (the memory cap); then the error is thrown on. */
+static duk_ret_t push_job(duk_context *ctx, void *udata)
+{
+    void **a = udata;
+    push_value(a[0], ctx, a[1]);
+    return 1;
+}
+
+static void push_then_free(JsScript *s, duk_context *ctx, Value *v)
+{
+    void *a[2] = { s, v };
+    int rc = duk_safe_call(ctx, push_job, a, 0, 1);
+    value_free(v);
+    if (rc != DUK_EXEC_SUCCESS)
+        (void)duk_throw(ctx);
+}
+
 /* ---- Natives ---- */
 
+/* The script whose call runs (natives run only inside calls). */
 static JsScript *current(duk_context *ctx)
 {
-    return engine_of(ctx)->current;
+    JsScript *s = engine_of(ctx)->current;
+    if (!s)
+        (void)duk_error(ctx, DUK_ERR_ERROR, "no Script is running");
+    return s;
 }
 
 /* Throws after the C side has let go of what it held. */
@@ -569,9 +654,25 @@ static duk_ret_t throw_type(duk_context *ctx, const char *what, const char *why)
     return duk_type_error(ctx, "%s: %s", what, why);
 }
 
+/* The script a slot accessor belongs to, found by the number the
+ * accessor carries, whoever calls it (a script's function may be called
+ * by another's code); gone scripts throw. */
+static JsScript *accessor_script(duk_context *ctx)
+{
+    JsEngine *e = engine_of(ctx);
+    duk_push_current_function(ctx);
+    get_key(ctx, -1, "\xff" "script");
+    duk_uint_t id = duk_to_uint(ctx, -1);
+    duk_pop_2(ctx);
+    JsScript *s = id < e->nscripts ? e->scripts[id] : NULL;
+    if (!s)
+        (void)duk_error(ctx, DUK_ERR_ERROR, "the Script of this field has left the world");
+    return s;
+}
+
 static duk_ret_t slot_get(duk_context *ctx)
 {
-    JsScript *s = current(ctx);
+    JsScript *s = accessor_script(ctx);
     duk_push_heapptr(ctx, s->slots);
     duk_get_prop_index(ctx, -1, (duk_uarridx_t)duk_get_current_magic(ctx));
     return 1;
@@ -579,19 +680,18 @@ static duk_ret_t slot_get(duk_context *ctx)
 
 static duk_ret_t slot_set(duk_context *ctx)
 {
-    JsScript *s = current(ctx);
+    JsScript *s = accessor_script(ctx);
     int slot = duk_get_current_magic(ctx);
     Value v;
     char why[300];
-    if (!get_value(s, ctx, 0, s->slot_types[slot], &v, why, sizeof why)) {
+    if (!convert(s, ctx, 0, s->slot_types[slot], &v, why, sizeof why)) {
         char what[300];
         snprintf(what, sizeof what, "cannot assign to %s '%s'", value_type_name(s->slot_types[slot]),
                  s->slot_names[slot]);
         return throw_type(ctx, what, why);
     }
     duk_push_heapptr(ctx, s->slots);
-    push_value(s, ctx, &v); /* a copy of its own (C.6.2) */
-    value_free(&v);
+    push_then_free(s, ctx, &v); /* a copy of its own (C.6.2) */
     duk_put_prop_index(ctx, -2, (duk_uarridx_t)slot);
     s->assigned[slot] = true;
     return 0;
@@ -628,7 +728,7 @@ static duk_ret_t node_set(duk_context *ctx)
         return duk_type_error(ctx, "the node has no eventIn '%s'", name);
     Value v;
     char why[300];
-    if (!get_value(s, ctx, 2, type, &v, why, sizeof why)) {
+    if (!convert(s, ctx, 2, type, &v, why, sizeof why)) {
         char what[300];
         snprintf(what, sizeof what, "cannot send to %s eventIn '%s'", value_type_name(type), name);
         return throw_type(ctx, what, why);
@@ -689,7 +789,7 @@ static duk_ret_t browser_call(duk_context *ctx)
     }
     for (; ok && got < n; got++) {
         char what[240];
-        if (!get_value(s, ctx, got, letter_type(sig[got]), &args[got], what, sizeof what)) {
+        if (!convert(s, ctx, got, letter_type(sig[got]), &args[got], what, sizeof what)) {
             snprintf(why, sizeof why, "argument %d: %s", got + 1, what);
             ok = false;
             break;
@@ -714,8 +814,7 @@ static duk_ret_t browser_call(duk_context *ctx)
         value_free(&result);
         return 1;
     }
-    push_value(s, ctx, &result);
-    value_free(&result);
+    push_then_free(s, ctx, &result);
     return 1;
 }
 
@@ -774,7 +873,9 @@ static duk_ret_t setup_shared(duk_context *ctx, void *udata)
     put_native(ctx, b, "createVRMLFromString", browser_call, DUK_VARARGS, JS_CREATE_VRML_FROM_STRING);
     put_native(ctx, b, "createVRMLFromURL", browser_call, DUK_VARARGS, JS_CREATE_VRML_FROM_URL);
     put_native(ctx, b, "print", print_call, DUK_VARARGS, 0);
+    duk_freeze(ctx, -1); /* one Script cannot change it for the others */
     duk_put_prop_string(ctx, g, "Browser");
+    duk_del_prop_string(ctx, g, "Duktape"); /* its gc() and fin() reach outside a call */
     duk_push_string(ctx, "vrml_objects.js");
     duk_compile_lstring_filename(ctx, 0, vrml_objects_js, vrml_objects_js_size);
     duk_call(ctx, 0);
@@ -831,6 +932,7 @@ void js_engine_free(JsEngine *e)
         return;
     if (e->ctx)
         duk_destroy_heap(e->ctx);
+    free(e->scripts);
     free(e);
 }
 
@@ -867,7 +969,7 @@ static duk_ret_t setup_script(duk_context *ctx, void *udata)
 /* The line of the error in the source named `name`: its innermost frame
  * there (a native's error points into C first), or a SyntaxError's
  * "(line N)", which is then cut off the message. */
-static int error_line(duk_context *ctx, const char *name, char *message)
+static int error_line(duk_context *ctx, duk_idx_t error, const char *name, char *message)
 {
     size_t n = strlen(message);
     const char *tail = n ? strrchr(message, '(') : NULL;
@@ -876,9 +978,9 @@ static int error_line(duk_context *ctx, const char *name, char *message)
         message[tail - message > 0 ? tail - message - 1 : 0] = '\0';
         return line;
     }
-    if (!name || !duk_is_error(ctx, -1))
+    if (!name || !duk_is_error(ctx, error))
         return 0;
-    duk_get_prop_string(ctx, -1, "stack");
+    duk_get_prop_string(ctx, error, "stack");
     const char *stack = duk_is_string(ctx, -1) ? duk_get_string(ctx, -1) : "";
     char key[320];
     snprintf(key, sizeof key, "(%s:", name);
@@ -889,19 +991,47 @@ static int error_line(duk_context *ctx, const char *name, char *message)
     return line;
 }
 
+typedef struct {
+    JsEngine *e;
+    const char *name;
+    JsError *err;
+    size_t cap;                /* the memory cap (raised while describing) */
+} Description;
+
+/* The error (the argument): its text and line, in a protected call of
+ * its own, since its toString or stack may be a getter the script wrote. */
+static duk_ret_t describe_job(duk_context *ctx, void *udata)
+{
+    Description *d = udata;
+    JsEngine *e = d->e;
+    JsError *err = d->err;
+    duk_idx_t error = duk_get_top_index(ctx); /* the argument */
+    duk_dup(ctx, error);
+    const char *text = duk_safe_to_string(ctx, -1);
+    /* the cap is ours only when Duktape's allocation failed in this call */
+    bool cap = e->over_memory && (strstr(text, "alloc failed") || strstr(text, "error in error handling"));
+    if (e->timed_out)
+        snprintf(err->message, sizeof err->message, "ran longer than %g s and was stopped", e->limits.timeout);
+    else if (cap)
+        snprintf(err->message, sizeof err->message, "the scripts' memory cap (%zu MB) was reached", d->cap >> 20);
+    else
+        snprintf(err->message, sizeof err->message, "%s", text);
+    duk_pop(ctx);
+    err->line = error_line(ctx, error, d->name, err->message);
+    return 0;
+}
+
 static void error_from(duk_context *ctx, JsEngine *e, const char *name, JsError *err)
 {
-    if (e->timed_out) {
-        snprintf(err->message, sizeof err->message, "ran longer than %g s and was stopped", e->limits.timeout);
-    } else if (e->over_memory) {
-        snprintf(err->message, sizeof err->message, "the scripts' memory cap (%zu MB) was reached",
-                 e->limits.memory >> 20);
-    } else {
-        duk_dup(ctx, -1);
-        snprintf(err->message, sizeof err->message, "%s", duk_safe_to_string(ctx, -1));
-        duk_pop(ctx);
-    }
-    err->line = error_line(ctx, name, err->message);
+    size_t cap = e->limits.memory;
+    Description d = { e, name, err, cap };
+    snprintf(err->message, sizeof err->message, "an error that could not be described");
+    err->line = 0;
+    e->limits.memory = cap > SIZE_MAX - (1u << 20) ? SIZE_MAX : cap + (1u << 20); /* room to describe it */
+    duk_dup(ctx, -1);
+    duk_safe_call(ctx, describe_job, &d, 1, 1);
+    duk_pop(ctx);
+    e->limits.memory = cap;
 }
 
 /* Runs fn in the script's thread, protected, with the timeout armed. */
@@ -949,10 +1079,17 @@ JsScript *js_script_new(JsEngine *e, const JsHooks *hooks, void *user, JsError *
     s->hooks = hooks;
     s->user = user;
     s->rng = 0x9E3779B97F4A7C15ULL;
-    s->stash_index = e->next_script++;
+    if (!GROW(e->scripts, e->scripts_cap, e->nscripts + 1, 16)) {
+        snprintf(err->message, sizeof err->message, "out of memory");
+        free(s);
+        return NULL;
+    }
+    s->stash_index = (unsigned)e->nscripts;
+    e->scripts[e->nscripts++] = s;
     if (duk_safe_call(e->ctx, new_thread, s, 0, 1) != DUK_EXEC_SUCCESS) {
         error_from(e->ctx, e, NULL, err);
         duk_pop(e->ctx);
+        e->scripts[s->stash_index] = NULL;
         free(s);
         return NULL;
     }
@@ -977,6 +1114,7 @@ void js_script_free(JsScript *s)
 {
     if (!s)
         return;
+    s->e->scripts[s->stash_index] = NULL;
     duk_context *main = s->e->ctx;
     duk_push_heap_stash(main);
     duk_del_prop_index(main, -1, s->stash_index);
@@ -1017,8 +1155,12 @@ static duk_ret_t declare_job(duk_context *ctx, void *udata)
     duk_push_string(ctx, j->name);
     duk_push_c_function(ctx, slot_get, 0);
     duk_set_magic(ctx, -1, j->slot);
+    duk_push_uint(ctx, s->stash_index);
+    put_key(ctx, -2, "\xff" "script");
     duk_push_c_function(ctx, slot_set, 1);
     duk_set_magic(ctx, -1, j->slot);
+    duk_push_uint(ctx, s->stash_index);
+    put_key(ctx, -2, "\xff" "script");
     duk_def_prop(ctx, -4, DUK_DEFPROP_HAVE_GETTER | DUK_DEFPROP_HAVE_SETTER | DUK_DEFPROP_SET_ENUMERABLE |
                             DUK_DEFPROP_CLEAR_CONFIGURABLE | DUK_DEFPROP_FORCE);
     duk_push_heapptr(ctx, s->slots);
@@ -1119,7 +1261,9 @@ static duk_ret_t call_job(duk_context *ctx, void *udata)
         if (!s->assigned[k] && !s->watch[k])
             continue;
         duk_get_prop_index(ctx, -1, (duk_uarridx_t)k);
-        s->have[k] = get_value(s, ctx, -1, s->slot_types[k], &s->out[k], j->why, sizeof j->why);
+        s->have[k] = convert(s, ctx, -1, s->slot_types[k], &s->out[k], j->why, sizeof j->why);
+        if (!s->have[k])
+            value_free(&s->out[k]);
         duk_pop(ctx);
     }
     return 0;
@@ -1138,7 +1282,7 @@ static duk_ret_t slot_job(duk_context *ctx, void *udata)
     Job *j = udata;
     duk_push_heapptr(ctx, j->s->slots);
     duk_get_prop_index(ctx, -1, (duk_uarridx_t)j->slot);
-    j->found = get_value(j->s, ctx, -1, j->s->slot_types[j->slot], j->out, j->why, sizeof j->why);
+    j->found = convert(j->s, ctx, -1, j->s->slot_types[j->slot], j->out, j->why, sizeof j->why);
     return 0;
 }
 
@@ -1157,7 +1301,8 @@ bool js_script_assigned(const JsScript *s, int slot) { return s->assigned[slot];
 
 void js_script_clear_assigned(JsScript *s)
 {
-    memset(s->assigned, 0, (size_t)s->nslots * sizeof *s->assigned);
+    for (int k = 0; k < s->nslots; k++)
+        s->assigned[k] = false;
     drop_read(s);
 }
 

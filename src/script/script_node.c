@@ -277,13 +277,17 @@ static void send_outputs(ScriptNode *sn)
     drop_writes(sn);
 }
 
-/* An exception: the eventOuts it assigned keep their last sent value. */
+/* An exception: the eventOuts it assigned or changed in place keep
+ * their last sent value (else the next call would send the change). */
 static void undo_outputs(ScriptNode *sn)
 {
     const NodeType *t = sn->node->type;
-    for (int k = t->standard_fields; k < t->field_count; k++)
-        if (sn->slot[k] >= 0 && t->fields[k].access == ACC_EVENTOUT && js_script_assigned(sn->js, sn->slot[k]))
+    for (int k = t->standard_fields; k < t->field_count; k++) {
+        const FieldDef *f = &t->fields[k];
+        if (sn->slot[k] >= 0 && f->access == ACC_EVENTOUT &&
+            (js_script_assigned(sn->js, sn->slot[k]) || !is_scalar(f->type)))
             js_script_set_slot(sn->js, sn->slot[k], &sn->node->values[k]);
+    }
     drop_writes(sn);
 }
 
