@@ -31,6 +31,7 @@ vrml_unit_test(test_mesh)
 vrml_unit_test(test_small_stack)
 vrml_unit_test(test_unimplemented)
 vrml_unit_test(test_world_changes)
+vrml_unit_test(test_scripts)
 find_package(Threads REQUIRED)
 target_link_libraries(test_small_stack PRIVATE Threads::Threads)
 add_test(NAME worlds_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/worlds_check.sh
@@ -88,6 +89,6 @@ endif()
 # `ctest -L fast`: the unit tests and golden traces, a few seconds, for
 # the edit loop (no corpus, no GL). CI runs everything.
 set_tests_properties(test_catalog_spec test_parser test_numbers test_writer test_events test_mesh test_small_stack test_unimplemented
-  test_world_changes
+  test_world_changes test_scripts
   worlds_check golden_traces timeline_errors test_lighting test_sha256 test_cull test_plan
   PROPERTIES LABELS fast)

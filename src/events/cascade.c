@@ -180,9 +180,10 @@ bool world_send(World *w, Node *n, int field, const Value *v, double t)
 {
     if (!GROW(w->pending, w->pending_cap, w->npending + 1, 16))
         return false;
-    /* keep time order; equal times stay in arrival order */
+    /* keep time order; equal times stay in arrival order; never before
+     * the events a tick has taken already (pending_done) */
     size_t k = w->npending;
-    while (k > 0 && w->pending[k - 1].t > t)
+    while (k > w->pending_done && w->pending[k - 1].t > t)
         k--;
     memmove(&w->pending[k + 1], &w->pending[k], (w->npending - k) * sizeof *w->pending);
     Pending *p = &w->pending[k];
@@ -232,21 +233,25 @@ void world_tick(World *w)
      *    their eventIns */
     size_t done = 0;
     while (done < w->npending && w->pending[done].t <= now) {
-        Pending *p = &w->pending[done++];
-        FieldRt *f = world_field_rt(w, p->node, p->field);
+        /* a copy: a cascade may send more in (world_send), which goes
+         * after this one and may move the array */
+        Pending p = w->pending[done++];
+        w->pending_done = done;
+        FieldRt *f = world_field_rt(w, p.node, p.field);
         if (f && f->in_epoch != w->epoch) {
-            Delivery d = { p->node, p->field, NULL, NULL, p->value };
+            Delivery d = { p.node, p.field, NULL, NULL, p.value };
             f->in_epoch = w->epoch;
             w->delivered++;
             if (w->trace)
                 trace_delivery(w, &d);
             w->in_cascade = true;
             w->cascade++;
-            deliver(w, p->node, p->field, &p->value);
+            deliver(w, p.node, p.field, &p.value);
             run_cascade(w);
         }
-        value_free(&p->value);
+        value_free(&p.value);
     }
+    w->pending_done = 0;
     if (done) {
         memmove(w->pending, w->pending + done, (w->npending - done) * sizeof *w->pending);
         w->npending -= done;

@@ -90,6 +90,7 @@ struct World {
     bool in_tick;
     Pending *pending;        /* world_send, in time then arrival order */
     size_t npending, pending_cap;
+    size_t pending_done;     /* those a tick has taken, while it runs */
     NameMap labels;          /* label -> node (built on first find) */
     bool labels_built;
     NameMap type_counts;     /* type name -> nodes numbered so far */

@@ -313,8 +313,10 @@ static Tag type_tag(duk_context *ctx, duk_idx_t idx)
     if (!duk_is_object(ctx, idx))
         return tag;
     get_key(ctx, idx, "__type");
-    if (duk_is_string(ctx, -1))
-        snprintf(tag.s, sizeof tag.s, "%s", duk_get_string(ctx, -1));
+    duk_size_t n;
+    const char *t = duk_get_lstring(ctx, -1, &n); /* NULL when not a string */
+    if (t && n < sizeof tag.s)
+        memcpy(tag.s, t, n + 1);
     duk_pop(ctx);
     return tag;
 }
@@ -603,10 +605,19 @@ static duk_ret_t convert_job(duk_context *ctx, void *udata)
     return 0;
 }
 
+/* Types whose Value owns no memory: nothing to lose when a conversion
+ * or push throws, so they need no protected call (the common, fast case). */
+static bool holds_nothing(ValueType t)
+{
+    return t != VT_SFString && t != VT_SFImage && !value_type_is_mf(t);
+}
+
 static bool convert(JsScript *s, duk_context *ctx, duk_idx_t idx, ValueType t, Value *out, char *why, size_t whyn)
 {
     Conversion c = { s, t, out, why, whyn, false };
     *why = '\0';
+    if (holds_nothing(t))
+        return get_value(s, ctx, idx, t, out, why, whyn);
     value_init(out, t);
     duk_dup(ctx, idx);
     if (duk_safe_call(ctx, convert_job, &c, 1, 1) != DUK_EXEC_SUCCESS) {
@@ -630,6 +641,10 @@ static duk_ret_t push_job(duk_context *ctx, void *udata)
 
 static void push_then_free(JsScript *s, duk_context *ctx, Value *v)
 {
+    if (holds_nothing(v->type)) {
+        push_value(s, ctx, v);
+        return;
+    }
     void *a[2] = { s, v };
     int rc = duk_safe_call(ctx, push_job, a, 0, 1);
     value_free(v);
