@@ -228,6 +228,50 @@ static bool replace_world(ScriptNode *sn, const Value *nodes, char *why, size_t 
     return true;
 }
 
+/* The first of urls that reads as a world (4.5.2), its nodes joining
+ * this one, their roots to *roots; 1 when one did, 0 when none did (a
+ * warning for each, from `what`), -1 when out of memory. */
+static int load_world(ScriptNode *sn, const char *what, const Value *urls, Value *roots, char **url)
+{
+    char *const *u = urls->u.mf.data;
+    for (size_t k = 0; k < urls->u.mf.count; k++) {
+        Resource r;
+        char fail[600] = "";
+        if (!loader_load(sn->host->opt.loader, sn->base_url, u[k], &r, fail, sizeof fail)) {
+            script_warning(sn->host, sn, "%s: '%s': %s", what, u[k], fail);
+            continue;
+        }
+        /* the whole file, header and all, as the world it is */
+        char *found = str_dup(r.url);
+        resource_free(&r);
+        ParseOptions po = { .loader = sn->host->opt.loader };
+        DiagList d;
+        diag_init(&d);
+        Scene *scene = world_scene(world_of(sn));
+        Scene *from = found ? vrml_parse(scene->registry, found, &po, &d) : NULL;
+        if (from && url)
+            *url = found;
+        else
+            free(found);
+        if (!from && d.count && d.items[0].line > 1)
+            snprintf(fail, sizeof fail, "line %d: %s", d.items[0].line, d.items[0].message);
+        else if (!from && d.count) /* it could not be read */
+            snprintf(fail, sizeof fail, "%s", d.items[0].message);
+        diag_free(&d);
+        if (!from) {
+            script_warning(sn->host, sn, "%s: '%s': %s", what, u[k], fail);
+            continue;
+        }
+        if (!scene_absorb(scene, from, roots))
+            return -1;
+        world_adopt(world_of(sn));
+        return 1;
+    }
+    return 0;
+}
+
+/* 4.12.10.9: the nodes go to the named MFNode eventIn when the call
+ * returns; nothing loaded, no event (the warnings say why). */
 static bool create_from_url(ScriptNode *sn, Value *args, char *why, size_t whyn)
 {
     Node *to = args[1].u.node;
@@ -237,43 +281,49 @@ static bool create_from_url(ScriptNode *sn, Value *args, char *why, size_t whyn)
         snprintf(why, whyn, "%s has no MFNode eventIn '%s'", to ? to->type->name : "NULL", args[2].u.s);
         return false;
     }
-    char *const *urls = args[0].u.mf.data;
-    for (size_t k = 0; k < args[0].u.mf.count; k++) {
-        Resource r;
-        char fail[600] = "";
-        if (!loader_load(sn->host->opt.loader, sn->base_url, urls[k], &r, fail, sizeof fail)) {
-            script_warning(sn->host, sn, "createVrmlFromURL: '%s': %s", urls[k], fail);
-            continue;
-        }
-        /* the whole file, header and all, as the world it is (4.12.10.9) */
-        char *found = str_dup(r.url);
-        resource_free(&r);
-        ParseOptions po = { .loader = sn->host->opt.loader };
-        DiagList d;
-        diag_init(&d);
-        Scene *scene = world_scene(world_of(sn));
-        Scene *from = found ? vrml_parse(scene->registry, found, &po, &d) : NULL;
-        free(found);
-        if (!from && d.count && d.items[0].line > 1)
-            snprintf(fail, sizeof fail, "line %d: %s", d.items[0].line, d.items[0].message);
-        else if (!from && d.count) /* it could not be read */
-            snprintf(fail, sizeof fail, "%s", d.items[0].message);
-        diag_free(&d);
-        Value roots;
-        if (!from) {
-            script_warning(sn->host, sn, "createVrmlFromURL: '%s': %s", urls[k], fail);
-            continue;
-        }
-        if (!scene_absorb(scene, from, &roots)) {
-            snprintf(why, whyn, "out of memory");
-            return false;
-        }
-        world_adopt(world_of(sn));
+    Value roots;
+    int got = load_world(sn, "createVrmlFromURL", &args[0], &roots, NULL);
+    if (got < 0) {
+        snprintf(why, whyn, "out of memory");
+        return false;
+    }
+    if (got) {
         add_write(sn, to, field, &roots);
         value_free(&roots);
-        return true;
     }
-    return true; /* nothing loaded: no event, the warnings said why */
+    return true;
+}
+
+/* 4.12.10.6: "#Name" binds that Viewpoint (as an Anchor does); another
+ * URL's world replaces this one (as replaceWorld does). */
+static bool load_url(ScriptNode *sn, Value *args, char *why, size_t whyn)
+{
+    World *w = world_of(sn);
+    char *const *urls = args[0].u.mf.data;
+    for (size_t k = 0; k < args[0].u.mf.count; k++) {
+        if (urls[k][0] != '#')
+            continue;
+        Node *vp = world_find(w, urls[k] + 1);
+        if (vp && vp->type->standard == STANDARD_Viewpoint) {
+            Value t = { .type = VT_SFBool, .u.b = true };
+            add_write(sn, vp, F_Viewpoint_set_bind, &t);
+            return true;
+        }
+    }
+    Value roots;
+    char *url = NULL;
+    int got = load_world(sn, "loadURL", &args[0], &roots, &url);
+    if (got < 0) {
+        snprintf(why, whyn, "out of memory");
+        return false;
+    }
+    bool ok = !got || replace_world(sn, &roots, why, whyn);
+    if (got) {
+        value_free(&roots);
+        free(sn->host->world_url); /* getWorldURL() from now on */
+        sn->host->world_url = url;
+    }
+    return ok;
 }
 
 static bool browser(void *user, JsBrowserCall call, Value *args, Value *result, char *why, size_t whyn)
@@ -292,7 +342,8 @@ static bool browser(void *user, JsBrowserCall call, Value *args, Value *result, 
         return true;
     }
     case JS_GET_CURRENT_FRAME_RATE: result->u.f = (float)h->opt.frame_rate; return true;
-    case JS_GET_WORLD_URL: return set_string(result, world_scene(w)->url ? world_scene(w)->url : "");
+    case JS_GET_WORLD_URL:
+        return set_string(result, h->world_url ? h->world_url : world_scene(w)->url ? world_scene(w)->url : "");
     case JS_REPLACE_WORLD: return replace_world(sn, &args[0], why, whyn);
     case JS_CREATE_VRML_FROM_STRING:
         value_free(result);
@@ -301,22 +352,7 @@ static bool browser(void *user, JsBrowserCall call, Value *args, Value *result, 
     case JS_CREATE_VRML_FROM_URL: return create_from_url(sn, args, why, whyn);
     case JS_ADD_ROUTE: return routes(sn, true, args, why, whyn);
     case JS_DELETE_ROUTE: return routes(sn, false, args, why, whyn);
-    case JS_LOAD_URL: {
-        /* a "#Name" binds that Viewpoint (as an Anchor does); leaving the
-         * world for another is the player's (issue 10) */
-        char *const *urls = args[0].u.mf.data;
-        for (size_t k = 0; k < args[0].u.mf.count; k++) {
-            Node *vp = urls[k][0] == '#' ? world_find(w, urls[k] + 1) : NULL;
-            if (vp && vp->type->standard == STANDARD_Viewpoint) {
-                Value t = { .type = VT_SFBool, .u.b = true };
-                add_write(sn, vp, F_Viewpoint_set_bind, &t);
-                return true;
-            }
-        }
-        script_warning(h, sn, "loadURL('%s'): trace and snap stay in this world",
-                       args[0].u.mf.count ? urls[0] : "");
-        return true;
-    }
+    case JS_LOAD_URL: return load_url(sn, args, why, whyn);
     case JS_SET_DESCRIPTION:
         free(h->description);
         h->description = str_dup(args[0].u.s);

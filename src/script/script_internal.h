@@ -52,6 +52,7 @@ struct ScriptHost {
     bool started;              /* the world's first tick began */
     NameMap reported;          /* error messages said already */
     char *description;         /* Browser.setDescription */
+    char *world_url;           /* the world loadURL loaded, if it did */
 };
 
 /* The host of w's Scripts, made on first use (NULL when out of memory). */

@@ -111,6 +111,7 @@ static void host_free(void *data)
     free(h->listed);
     free(h->waiting);
     free(h->description);
+    free(h->world_url);
     name_map_free(&h->reported);
     free(h);
 }
