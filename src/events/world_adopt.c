@@ -299,17 +299,21 @@ void world_release(World *w, Node *const *nodes, size_t n)
         w->ext->leaving(w, w->ext_data, gone, count);
         w->gone = NULL;
         w->busy--;
-        if (w->scene->node_count > count) { /* it made nodes: they stay */
-            bool *more = realloc(gone, (w->scene->node_count + 1) * sizeof *gone);
-            if (!more) {
-                world_report(w, "out of memory: %zu node%s could not be let go; they are kept", n,
-                             n == 1 ? "" : "s");
-                free(gone);
-                return;
-            }
-            gone = more;
-            memset(gone + count, 0, (w->scene->node_count + 1 - count) * sizeof *gone);
+        /* what shutdown() did (nodes made, references given to nodes that
+         * stay, a replaceWorld) may keep some: the set is made again */
+        free(gone);
+        gone = calloc(w->scene->node_count + 1, sizeof *gone);
+        if (!gone || !release_set(w, nodes, n, gone)) {
+            world_report(w, "out of memory: %zu node%s could not be let go; they are kept", n, n == 1 ? "" : "s");
+            free(gone);
+            return;
         }
+        /* a release asked meanwhile must not name a node freed now */
+        size_t keep = 0;
+        for (size_t k = 0; k < w->nreleasing; k++)
+            if (!gone[w->releasing[k]->id])
+                w->releasing[keep++] = w->releasing[k];
+        w->nreleasing = keep;
     }
     release_now(w, gone);
     free(gone);

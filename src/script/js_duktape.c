@@ -434,7 +434,8 @@ static bool get_mf(JsScript *s, duk_context *ctx, duk_idx_t idx, ValueType t, Va
     value_init(out, t);
     /* the copy counts against the scripts' memory cap, as a JS array
      * would (a sparse array's length can be 2^32) */
-    if (count > (e->limits.memory - (e->used < e->limits.memory ? e->used : e->limits.memory)) / es) {
+    size_t room = e->limits.memory - (e->used < e->limits.memory ? e->used : e->limits.memory);
+    if (count > room / es) {
         e->over_memory = true;
         snprintf(why, whyn, "%s of %zu elements: past the scripts' memory cap", value_type_name(t), count);
         duk_set_top(ctx, top);
@@ -446,6 +447,7 @@ static bool get_mf(JsScript *s, duk_context *ctx, duk_idx_t idx, ValueType t, Va
         return false;
     }
     out->u.mf.count = count;
+    room -= count * es;
     int nf = value_type_float_count(et);
     for (size_t k = 0; k < count; k++) {
         if ((k & 4095) == 4095 && vrml_js_timed_out(e)) {
@@ -471,7 +473,19 @@ static bool get_mf(JsScript *s, duk_context *ctx, duk_idx_t idx, ValueType t, Va
             else
                 ((double *)out->u.mf.data)[k] = d;
         } else if (et == VT_SFString) {
-            ok = (((char **)out->u.mf.data)[k] = str_dup(duk_safe_to_string(ctx, -1))) != NULL;
+            /* each string is a copy of its own here (Duktape shares equal
+             * ones): they count against the cap too */
+            duk_size_t len;
+            const char *text = duk_safe_to_lstring(ctx, -1, &len);
+            room = room > len ? room - len - 1 : 0;
+            if (room == 0) {
+                e->over_memory = true;
+                snprintf(why, whyn, "%s strings past the scripts' memory cap", value_type_name(t));
+                duk_set_top(ctx, top);
+                value_free(out);
+                return false;
+            }
+            ok = (((char **)out->u.mf.data)[k] = str_dup(text)) != NULL;
         } else if (et == VT_SFNode) {
             ((Node **)out->u.mf.data)[k] = get_node(s, ctx, -1, &ok);
         } else {
@@ -612,11 +626,14 @@ static bool holds_nothing(ValueType t)
     return t != VT_SFString && t != VT_SFImage && !value_type_is_mf(t);
 }
 
-static bool convert(JsScript *s, duk_context *ctx, duk_idx_t idx, ValueType t, Value *out, char *why, size_t whyn)
+/* protect: even for a type that holds nothing (the caller holds other
+ * values a throw would lose). */
+static bool convert_as(JsScript *s, duk_context *ctx, duk_idx_t idx, ValueType t, Value *out, char *why, size_t whyn,
+                       bool protect)
 {
     Conversion c = { s, t, out, why, whyn, false };
     *why = '\0';
-    if (holds_nothing(t))
+    if (holds_nothing(t) && !protect)
         return get_value(s, ctx, idx, t, out, why, whyn);
     value_init(out, t);
     duk_dup(ctx, idx);
@@ -628,6 +645,11 @@ static bool convert(JsScript *s, duk_context *ctx, duk_idx_t idx, ValueType t, V
     }
     duk_pop(ctx);
     return c.ok;
+}
+
+static bool convert(JsScript *s, duk_context *ctx, duk_idx_t idx, ValueType t, Value *out, char *why, size_t whyn)
+{
+    return convert_as(s, ctx, idx, t, out, why, whyn, false);
 }
 
 /* Pushes v in a protected call, so that v can be freed if that throws
@@ -804,7 +826,7 @@ static duk_ret_t browser_call(duk_context *ctx)
     }
     for (; ok && got < n; got++) {
         char what[240];
-        if (!convert(s, ctx, got, letter_type(sig[got]), &args[got], what, sizeof what)) {
+        if (!convert_as(s, ctx, got, letter_type(sig[got]), &args[got], what, sizeof what, got > 0)) {
             snprintf(why, sizeof why, "argument %d: %s", got + 1, what);
             ok = false;
             break;
@@ -888,11 +910,29 @@ static duk_ret_t setup_shared(duk_context *ctx, void *udata)
     put_native(ctx, b, "createVRMLFromString", browser_call, DUK_VARARGS, JS_CREATE_VRML_FROM_STRING);
     put_native(ctx, b, "createVRMLFromURL", browser_call, DUK_VARARGS, JS_CREATE_VRML_FROM_URL);
     put_native(ctx, b, "print", print_call, DUK_VARARGS, 0);
-    duk_freeze(ctx, -1); /* one Script cannot change it for the others */
     duk_put_prop_string(ctx, g, "Browser");
     duk_del_prop_string(ctx, g, "Duktape"); /* its gc() and fin() reach outside a call */
     duk_push_string(ctx, "vrml_objects.js");
     duk_compile_lstring_filename(ctx, 0, vrml_objects_js, vrml_objects_js_size);
+    duk_call(ctx, 0);
+    duk_pop(ctx);
+    /* what every Script shares stays as it is: one Script cannot replace
+     * Browser or print for the others, nor change the Annex C objects
+     * (C makes SF objects from their prototypes) */
+    static const char seal[] =
+        "(function (g) {\n"
+        "  Object.getOwnPropertyNames(g).forEach(function (n) {\n"
+        "    var v = g[n];\n"
+        "    var ours = n === 'Browser' || n === 'print' || n === 'alert' || n === 'TRUE' || n === 'FALSE' ||\n"
+        "               n.indexOf('__vrml_') === 0 || /^(SF|MF)[A-Z]/.test(n) || n === 'VrmlMatrix';\n"
+        "    if (!ours) return;\n"
+        "    if (typeof v === 'function' && v.prototype) Object.freeze(v.prototype);\n"
+        "    if (v !== null && (typeof v === 'function' || typeof v === 'object')) Object.freeze(v);\n"
+        "    Object.defineProperty(g, n, { value: v, writable: false, configurable: false });\n"
+        "  });\n"
+        "})(this);\n";
+    duk_push_string(ctx, "seal");
+    duk_compile_lstring_filename(ctx, 0, seal, sizeof seal - 1);
     duk_call(ctx, 0);
     duk_pop(ctx);
     static const ValueType protos[] = { VT_SFColor, VT_SFRotation, VT_SFVec2f, VT_SFVec3f, VT_SFImage };

@@ -11,6 +11,11 @@
 
 typedef struct ScriptHost ScriptHost;
 
+/* Scripts made by Scripts that start in one timestamp (a Script whose
+ * initialize() makes itself again stops there). */
+#define SCRIPT_MAX_MADE 10000
+#define SCRIPT_MAX_MADE_TEXT "10000"
+
 /* An event a call sent to another node (directOutput), sent when it
  * returns. */
 typedef struct {
@@ -48,6 +53,9 @@ struct ScriptHost {
     ScriptNode **waiting;      /* made during a call: they start after it */
     size_t nwaiting, waiting_cap;
     ScriptNode *calling;       /* whose call runs now */
+    bool starting;             /* script_start_waiting runs */
+    double made_at;            /* the timestamp of ... */
+    unsigned made_now;         /* ... the Scripts started in it so far */
     unsigned created;          /* Scripts made so far */
     bool started;              /* the world's first tick began */
     NameMap reported;          /* error messages said already */

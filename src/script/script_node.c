@@ -182,6 +182,27 @@ static bool is_scalar(ValueType t)
     return t == VT_SFBool || t == VT_SFInt32 || t == VT_SFFloat || t == VT_SFTime || t == VT_SFString;
 }
 
+static void drop_writes(ScriptNode *sn)
+{
+    for (size_t k = 0; k < sn->nwrites; k++)
+        value_free(&sn->writes[k].value);
+    sn->nwrites = 0;
+}
+
+/* Runs the code's top level as a call of sn's own: Scripts it makes
+ * (createVrmlFromString) wait for it to end. */
+static bool compile(ScriptNode *sn, const char *code, size_t size, const char *name, JsError *err)
+{
+    ScriptHost *h = sn->host;
+    ScriptNode *outer = h->calling;
+    h->calling = sn;
+    bool ok = js_script_compile(sn->js, code, size, name, err);
+    js_script_clear_assigned(sn->js); /* its top level sends nothing */
+    drop_writes(sn);
+    h->calling = outer;
+    return ok;
+}
+
 /* Its global environment, fields and eventOuts, then its code. */
 void script_load(ScriptNode *sn)
 {
@@ -220,7 +241,7 @@ void script_load(ScriptNode *sn)
     snprintf(name, sizeof name, "Script %s", world_label(h->world, n));
     if (!ok) {
         script_error(h, sn, "load", "out of memory", 0);
-    } else if (!js_script_compile(sn->js, code, size, name, &err)) {
+    } else if (!compile(sn, code, size, name, &err)) {
         script_error(h, sn, "compile", err.message, err.line);
         ok = false;
     }
@@ -237,12 +258,6 @@ void script_load(ScriptNode *sn)
 /* ---- Calls ---- */
 
 
-static void drop_writes(ScriptNode *sn)
-{
-    for (size_t k = 0; k < sn->nwrites; k++)
-        value_free(&sn->writes[k].value);
-    sn->nwrites = 0;
-}
 
 /* What the call assigned goes out: eventOuts in declaration order, then
  * the direct writes in assignment order (issue 9). Node fields are kept
@@ -316,7 +331,7 @@ static void run_call(World *w, void *arg)
     } else {
         send_outputs(sn);
     }
-    if (!outer)
+    if (!outer && !h->starting)
         script_start_waiting(h);
 }
 
@@ -326,17 +341,33 @@ void script_run(ScriptNode *sn, const char *name, const Value *value)
     world_cascade(sn->host->world, run_call, &c);
 }
 
+/* One loop, not a recursion: a Script whose initialize() makes another
+ * adds to the list this loop goes through. Bounded per timestamp, so a
+ * Script that makes itself again stops with an error. */
 void script_start_waiting(ScriptHost *h)
 {
+    h->starting = true;
+    double now = world_now(h->world);
+    if (now != h->made_at) {
+        h->made_at = now;
+        h->made_now = 0;
+    }
     while (h->nwaiting) {
         ScriptNode *sn = h->waiting[0];
         memmove(h->waiting, h->waiting + 1, --h->nwaiting * sizeof *h->waiting);
+        if (++h->made_now > SCRIPT_MAX_MADE) {
+            if (h->made_now == SCRIPT_MAX_MADE + 1)
+                script_error(h, sn, "load", "more than " SCRIPT_MAX_MADE_TEXT " Scripts made by Scripts in one "
+                             "timestamp: the others do nothing", 0);
+            continue;
+        }
         script_load(sn);
         if (h->started) {
             sn->started = true;
             script_run(sn, "initialize", NULL);
         }
     }
+    h->starting = false;
 }
 
 /* ---- The behaviour ---- */
