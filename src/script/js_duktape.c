@@ -886,6 +886,7 @@ static duk_ret_t random_call(duk_context *ctx)
 static void put_native(duk_context *ctx, duk_idx_t obj, const char *name, duk_c_function fn, duk_idx_t nargs,
                        int magic)
 {
+    obj = duk_require_normalize_index(ctx, obj); /* before the push moves -1 */
     duk_push_c_function(ctx, fn, nargs);
     duk_set_magic(ctx, -1, magic);
     duk_put_prop_string(ctx, obj, name);
