@@ -194,6 +194,46 @@ static bool routes(ScriptNode *sn, bool add, Value *args, char *why, size_t whyn
     return true;
 }
 
+/* The first node of each bindable kind under n, depth first in field
+ * order (file order for a parsed world), into first[]. */
+static void find_bindables(Node *n, Node **first, bool *seen, size_t count)
+{
+    if (!n || n->id >= count || seen[n->id])
+        return;
+    seen[n->id] = true;
+    BindKind kind = bind_kind_of(n);
+    if (kind != BIND_KINDS && !first[kind])
+        first[kind] = n;
+    for (int f = 0; f < n->type->field_count; f++) {
+        const Value *v = &n->values[f];
+        if (v->type == VT_SFNode)
+            find_bindables(v->u.node, first, seen, count);
+        for (size_t k = 0; v->type == VT_MFNode && k < v->u.mf.count; k++)
+            find_bindables(((Node **)v->u.mf.data)[k], first, seen, count);
+    }
+}
+
+/* 4.6.10 rule 4 for the world that replaces this one: its first
+ * Background, Fog, NavigationInfo and Viewpoint are bound (set_bind TRUE
+ * from the Script, when the call returns). */
+static void bind_first(ScriptNode *sn, const Value *nodes)
+{
+    Scene *s = world_scene(world_of(sn));
+    bool *seen = calloc(s->node_count + 1, sizeof *seen);
+    if (!seen)
+        return;
+    Node *first[BIND_KINDS] = { NULL };
+    for (size_t k = 0; k < nodes->u.mf.count; k++)
+        find_bindables(((Node **)nodes->u.mf.data)[k], first, seen, s->node_count);
+    free(seen);
+    for (int k = 0; k < BIND_KINDS; k++) {
+        int field = first[k] ? node_type_field(first[k]->type, "set_bind") : -1;
+        Value on = { .type = VT_SFBool, .u.b = true };
+        if (field >= 0)
+            add_write(sn, first[k], field, &on);
+    }
+}
+
 /* 4.12.10.5: the world's top-level nodes become these; the old ones
  * leave (their Scripts shut down) once the cascade is over. */
 static bool replace_world(ScriptNode *sn, const Value *nodes, char *why, size_t whyn)
@@ -225,6 +265,7 @@ static bool replace_world(ScriptNode *sn, const Value *nodes, char *why, size_t 
     s->statements = kept;
     world_release(w, old, nold);
     free(old);
+    bind_first(sn, nodes);
     return true;
 }
 
