@@ -133,6 +133,9 @@ typedef struct {
     /* Nodes are about to leave (world_release; gone by node id, up to
      * count): events sent meanwhile to one of them are not delivered. */
     void (*leaving)(World *w, void *data, const bool *gone, size_t count);
+    /* ... and these (the final set, after leaving) are about to be freed:
+     * nothing may keep them. */
+    void (*released)(World *w, void *data, const bool *gone, size_t count);
     void (*free)(void *data);
 } WorldExtension;
 

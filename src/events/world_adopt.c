@@ -315,6 +315,8 @@ void world_release(World *w, Node *const *nodes, size_t n)
                 w->releasing[keep++] = w->releasing[k];
         w->nreleasing = keep;
     }
+    if (w->ext && w->ext->released)
+        w->ext->released(w, w->ext_data, gone, w->scene->node_count);
     release_now(w, gone);
     free(gone);
     if (w->nreleasing && !w->busy)

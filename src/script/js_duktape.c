@@ -1398,3 +1398,31 @@ bool js_engine_check(JsEngine *e, const char *source, size_t size, const char *n
     e->deadline = 0;
     return ok;
 }
+
+typedef struct {
+    const bool *gone;
+    size_t count;
+} Forget;
+
+static duk_ret_t forget_job(duk_context *ctx, void *udata)
+{
+    Forget *f = udata;
+    duk_get_global_string(ctx, "__vrml_node_forget");
+    duk_idx_t fn = duk_get_top_index(ctx);
+    for (size_t k = 0; k < f->count; k++) {
+        if (!f->gone[k])
+            continue;
+        duk_dup(ctx, fn);
+        duk_push_number(ctx, (double)k);
+        duk_call(ctx, 1);
+        duk_pop(ctx);
+    }
+    return 0;
+}
+
+void js_engine_forget_nodes(JsEngine *e, const bool *gone, size_t count)
+{
+    Forget f = { gone, count };
+    duk_safe_call(e->ctx, forget_job, &f, 0, 1);
+    duk_pop(e->ctx);
+}

@@ -75,6 +75,9 @@ void js_engine_free(JsEngine *e);
 void js_engine_set_limits(JsEngine *e, double timeout, size_t memory);
 /* Compiles source without running it (`vrml check`). */
 bool js_engine_check(JsEngine *e, const char *source, size_t size, const char *name, JsError *err);
+/* Nodes that leave the world (gone, by handle, up to count): the engine
+ * keeps nothing for them. */
+void js_engine_forget_nodes(JsEngine *e, const bool *gone, size_t count);
 /* Bytes the scripts hold now (for benchmarks). */
 size_t js_engine_memory(const JsEngine *e);
 

@@ -102,6 +102,16 @@ static void host_leaving(World *w, void *data, const bool *gone, size_t count)
     }
 }
 
+/* The scripts' cached SFNode objects of nodes that go (their numbers
+ * are never reused: a script still holding one finds it gone). */
+static void host_released(World *w, void *data, const bool *gone, size_t count)
+{
+    (void)w;
+    ScriptHost *h = data;
+    if (h->engine)
+        js_engine_forget_nodes(h->engine, gone, count);
+}
+
 static void host_free(void *data)
 {
     ScriptHost *h = data;
@@ -121,6 +131,7 @@ static const WorldExtension host_ops = {
     .cascade_end = host_cascade_end,
     .end = host_end,
     .leaving = host_leaving,
+    .released = host_released,
     .free = host_free,
 };
 
