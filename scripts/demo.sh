@@ -12,6 +12,8 @@ echo "== vrml check $world"
 ./build/vrml check "$world" && echo "valid"
 echo "== vrml trace $world --until 0.2 --step 0.1"
 ./build/vrml trace "$world" --until 0.2 --step 0.1
+echo "== vrml trace worlds/script_orbit.wrl --until 0.1 (a world a Script animates)"
+./build/vrml trace worlds/script_orbit.wrl --until 0.1 --step 0.1
 echo "== vrml snap $world --every 0.5 --until 4 --out shots/"
 ./build/vrml snap "$world" --every 0.5 --until 4 --out shots
 ls shots
