@@ -77,12 +77,14 @@ add_test(NAME test_render_warnings COMMAND test_render_warnings)
 add_test(NAME test_corpus_snap COMMAND test_corpus_snap ${CORPUS})
 add_test(NAME snap_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_determinism.sh
          $<TARGET_FILE:vrml-snap> ${PROJECT_SOURCE_DIR}/worlds/animated_lights.wrl)
+add_test(NAME snap_out_folders COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_out_folders.sh
+         $<TARGET_FILE:vrml-snap> ${PROJECT_SOURCE_DIR}/worlds/animated_lights.wrl)
 # a world a Script animates, Math.random included (issue 9)
 add_test(NAME snap_determinism_script COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_determinism.sh
          $<TARGET_FILE:vrml-snap> ${PROJECT_SOURCE_DIR}/worlds/script_orbit.wrl)
 set_tests_properties(test_render test_render_nodes test_animated test_geometry_events test_transparency
   test_render_warnings test_corpus_snap
-  snap_determinism snap_determinism_script PROPERTIES
+  snap_determinism snap_determinism_script snap_out_folders PROPERTIES
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/render/lsan.supp")
 
 if(VRML_FUZZ)

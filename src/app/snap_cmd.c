@@ -54,6 +54,27 @@ static bool add_time(Times *t, double v)
     return true;
 }
 
+/* mkdir -p: the folder and those above it that are missing (issue 15). */
+static bool make_folders(const char *path)
+{
+    char buf[4096];
+    size_t n = strlen(path);
+    if (n == 0 || n >= sizeof buf) {
+        errno = ENAMETOOLONG;
+        return false;
+    }
+    memcpy(buf, path, n + 1);
+    for (char *p = buf + 1; *p; p++) {
+        if (*p != '/')
+            continue;
+        *p = '\0';
+        if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+            return false;
+        *p = '/';
+    }
+    return mkdir(buf, 0777) == 0 || errno == EEXIST;
+}
+
 static int usage(void)
 {
     fputs("usage: vrml snap WORLD --out DIR [--at T,T...] [--every S --until U] [--timeline FILE]\n"
@@ -221,7 +242,7 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
         for (char *tok = strtok_r(fields_arg, ",", &save); tok && fields; tok = strtok_r(NULL, ",", &save))
             fields[k++] = tok;
     }
-    if (mkdir(out_dir, 0777) != 0 && errno != EEXIST) {
+    if (!make_folders(out_dir)) {
         fprintf(stderr, "vrml snap: cannot make '%s': %s\n", out_dir, strerror(errno));
         goto cleanup;
     }
