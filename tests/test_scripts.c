@@ -41,8 +41,8 @@ static void test_check_compiles_each_script(void **state)
     expect(&d.items[0], 3, 9, bad);
     assert_memory_equal(bad, "Script Bad: compile: SyntaxError: ", 34);
     assert_string_equal(bad + strlen(bad) - 16, " (script line 3)");
-    expect(&d.items[1], 6, 1, "Script Script has no url, so it does nothing");
-    expect(&d.items[2], 7, 7, "Script J: 'J.class' is not ECMAScript: skipped");
+    expect(&d.items[1], 6, 1, "Script Script: it has no url, so it does nothing");
+    expect(&d.items[2], 7, 7, "Script J: Java is not supported: 'J.class' skipped");
     diag_free(&d);
     parsed_free(&p);
 }

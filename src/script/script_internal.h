@@ -79,6 +79,13 @@ const char *script_inline_code(const char *url);
 bool script_is_java(const char *url);
 bool script_other_language(const char *url);
 char *script_read_resource(const Resource *r, size_t *size, char *why, size_t whyn);
+/* The first entry of urls (a Script's url field, in the file base) that
+ * gives code (4.5.2, C.3): *code malloc'd, NUL ended. Java and other
+ * languages' URLs are skipped, files that do not read are passed over,
+ * each with a warning through warn; false when none gives code. */
+typedef void (*ScriptWarn)(void *user, const char *message);
+bool script_find_code(const Value *urls, const char *base, const Loader *loader, ScriptWarn warn, void *user,
+                      char **code, size_t *size);
 /* Finds and compiles sn's code (a failure is reported,
  * and sn does nothing). */
 void script_load(ScriptNode *sn);

@@ -126,47 +126,54 @@ char *script_read_resource(const Resource *r, size_t *size, char *why, size_t wh
     return buf;
 }
 
-/* The first URL that gives code (4.5.2): *code malloc'd. Java URLs are
- * skipped, failures warned of; false when none gives any. */
-static bool find_code(ScriptNode *sn, char **code, size_t *size)
+bool script_find_code(const Value *urls, const char *base, const Loader *loader, ScriptWarn warn, void *user,
+                      char **code, size_t *size)
 {
-    const Value *urls = &sn->node->values[F_Script_url];
     char *const *u = urls->u.mf.data;
+    char q[80], why[600];
     if (urls->u.mf.count == 0) {
-        script_warning(sn->host, sn, "it has no url, so it does nothing");
+        warn(user, "it has no url, so it does nothing");
         return false;
     }
     for (size_t k = 0; k < urls->u.mf.count; k++) {
         const char *text = script_inline_code(u[k]);
-        char q[80];
         if (text) {
             *size = strlen(text);
             *code = str_dup(text);
             return *code != NULL;
         }
+        char msg[800];
         if (script_is_java(u[k])) {
-            script_warning(sn->host, sn, "Java is not supported: '%s' skipped", quoted(u[k], q, sizeof q));
+            snprintf(msg, sizeof msg, "Java is not supported: '%s' skipped", quoted(u[k], q, sizeof q));
+            warn(user, msg);
             continue;
         }
         if (script_other_language(u[k])) {
-            script_warning(sn->host, sn, "'%s': not a language this runtime runs (ECMAScript); skipped",
-                           quoted(u[k], q, sizeof q));
+            snprintf(msg, sizeof msg, "'%s': not a language this runtime runs (ECMAScript); skipped",
+                     quoted(u[k], q, sizeof q));
+            warn(user, msg);
             continue;
         }
         Resource r;
-        char why[600] = "";
-        if (!loader_load(sn->host->opt.loader, sn->base_url, u[k], &r, why, sizeof why)) {
-            script_warning(sn->host, sn, "'%s': %s", quoted(u[k], q, sizeof q), why);
-            continue;
+        *why = '\0';
+        *code = NULL;
+        if (loader_load(loader, base, u[k], &r, why, sizeof why)) {
+            *code = script_read_resource(&r, size, why, sizeof why);
+            resource_free(&r);
         }
-        *code = script_read_resource(&r, size, why, sizeof why);
-        resource_free(&r);
         if (*code)
             return true;
-        script_warning(sn->host, sn, "'%s': %s", quoted(u[k], q, sizeof q), why);
+        snprintf(msg, sizeof msg, "'%s': %s", quoted(u[k], q, sizeof q), why);
+        warn(user, msg);
     }
-    script_warning(sn->host, sn, "none of its URLs gave a script, so it does nothing");
+    warn(user, "none of its URLs gave a script, so it does nothing");
     return false;
+}
+
+static void warn_script(void *user, const char *msg)
+{
+    ScriptNode *sn = user;
+    script_warning(sn->host, sn, "%s", msg);
 }
 
 static uint64_t splitmix(uint64_t x)
@@ -211,7 +218,7 @@ void script_load(ScriptNode *sn)
     const NodeType *t = n->type;
     char *code = NULL;
     size_t size = 0;
-    if (!find_code(sn, &code, &size))
+    if (!script_find_code(&n->values[F_Script_url], sn->base_url, h->opt.loader, warn_script, sn, &code, &size))
         return;
     JsError err = { "", 0 };
     JsEngine *e = script_engine(h);

@@ -210,44 +210,18 @@ void script_warning(ScriptHost *h, ScriptNode *sn, const char *fmt, ...)
     say(h, text);
 }
 
-/* The code of one url entry compiles, or a warning says why not; true
- * when the entry gave code (the later ones are not looked at). */
-static bool check_entry(JsEngine *e, const Scene *s, const Node *n, const char *url, const Loader *loader,
-                        DiagList *diags)
+typedef struct {
+    const Scene *scene;
+    const Node *node;
+    DiagList *diags;
+} CheckWarn;
+
+static void warn_check(void *user, const char *msg)
 {
-    const char *file = scene_node_url(s, n);
-    const char *name = n->name ? n->name : "Script";
-    char *code = NULL;
-    size_t size = 0;
-    const char *text = script_inline_code(url);
-    if (text) {
-        size = strlen(text);
-    } else if (script_is_java(url) || script_other_language(url)) {
-        diag_add(diags, DIAG_WARNING, file, n->line, n->col, "Script %s: '%.60s' is not ECMAScript: skipped", name,
-                 url);
-        return false;
-    } else {
-        Resource r;
-        char why[600] = "";
-        if (loader_load(loader, file, url, &r, why, sizeof why)) {
-            code = script_read_resource(&r, &size, why, sizeof why);
-            resource_free(&r);
-        }
-        if (!code) {
-            diag_add(diags, DIAG_WARNING, file, n->line, n->col, "Script %s: '%s': %s", name, url, why);
-            return false;
-        }
-        text = code;
-    }
-    JsError err = { "", 0 };
-    if (!js_engine_check(e, text, size, name, &err)) {
-        char where[40] = "";
-        if (err.line > 0)
-            snprintf(where, sizeof where, " (script line %d)", err.line);
-        diag_add(diags, DIAG_WARNING, file, n->line, n->col, "Script %s: compile: %s%s", name, err.message, where);
-    }
-    free(code);
-    return true;
+    CheckWarn *c = user;
+    const Node *n = c->node;
+    diag_add(c->diags, DIAG_WARNING, scene_node_url(c->scene, n), n->line, n->col, "Script %s: %s",
+             n->name ? n->name : "Script", msg);
 }
 
 void scripting_check(const Scene *s, const Loader *loader, DiagList *diags)
@@ -264,14 +238,21 @@ void scripting_check(const Scene *s, const Loader *loader, DiagList *diags)
                 return;
             }
         }
-        const Value *urls = &n->values[F_Script_url];
-        char *const *u = urls->u.mf.data;
-        size_t j = 0;
-        while (j < urls->u.mf.count && !check_entry(e, s, n, u[j], loader, diags))
-            j++;
-        if (urls->u.mf.count == 0)
-            diag_add(diags, DIAG_WARNING, scene_node_url(s, n), n->line, n->col,
-                     "Script %s has no url, so it does nothing", n->name ? n->name : "Script");
+        /* the code its run would use, compiled, not run */
+        CheckWarn c = { s, n, diags };
+        char *code = NULL;
+        size_t size = 0;
+        if (!script_find_code(&n->values[F_Script_url], scene_node_url(s, n), loader, warn_check, &c, &code, &size))
+            continue;
+        JsError err = { "", 0 };
+        if (!js_engine_check(e, code, size, n->name ? n->name : "Script", &err)) {
+            char msg[600];
+            snprintf(msg, sizeof msg, "compile: %s", err.message);
+            if (err.line > 0)
+                snprintf(msg + strlen(msg), sizeof msg - strlen(msg), " (script line %d)", err.line);
+            warn_check(&c, msg);
+        }
+        free(code);
     }
     js_engine_free(e);
 }
