@@ -13,6 +13,10 @@ option(VRML_SANITIZE "Build with ASan and UBSan" OFF)
 option(VRML_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra)
+# No fused multiply-adds: the same sums on every compiler and machine, so
+# snap and trace stay byte-identical (DESIGN 8; clang contracts by
+# default where the target has FMA).
+add_compile_options(-ffp-contract=off)
 if(VRML_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -48,10 +52,12 @@ add_library(vrml_events STATIC
   src/events/bindable.c
   src/events/cascade.c
   src/events/clock.c
+  src/events/input.c
   src/events/timeline.c
   src/events/trace.c
   src/events/world.c
-  src/events/world_adopt.c)
+  src/events/world_adopt.c
+  src/events/world_load.c)
 target_link_libraries(vrml_events PUBLIC vrml_core)
 
 # Script nodes: the ECMAScript engine (Duktape, built from Debian's
@@ -65,14 +71,18 @@ add_library(vrml_script STATIC
 target_link_libraries(vrml_script PUBLIC vrml_events vrml_duktape vrml_objects_js)
 
 add_library(vrml_nodes STATIC
+  src/nodes/anchor.c
   src/nodes/bindables.c
   src/nodes/catalog.c
   src/nodes/geometry_events.c
+  src/nodes/env_sensors.c
   src/nodes/grouping.c
+  src/nodes/interaction.c
   src/nodes/interpolators.c
   src/nodes/matrix.c
   src/nodes/mesh.c
   src/nodes/mesh_builder.c
+  src/nodes/mesh_bvh.c
   src/nodes/mesh_creases.c
   src/nodes/mesh_extrusion.c
   src/nodes/mesh_faces.c
@@ -83,10 +93,13 @@ add_library(vrml_nodes STATIC
   src/nodes/mesh_primitives.c
   src/nodes/mesh_weld.c
   src/nodes/node_traits.c
+  src/nodes/pick.c
+  src/nodes/pointer_sensors.c
   src/nodes/unimplemented.c
   src/nodes/scene_walk.c
   src/nodes/time_sensor.c
-  src/nodes/triangulate.c)
+  src/nodes/triangulate.c
+  src/nodes/viewer.c)
 target_link_libraries(vrml_nodes PUBLIC vrml_events vrml_script)
 
 # The lighting model's CPU reference: pure math, no GL.
@@ -147,16 +160,31 @@ add_library(vrml_gl STATIC
   src/render/textures.c)
 target_link_libraries(vrml_gl PUBLIC vrml_nodes vrml_render_math vrml_glad)
 
-# Headless: the OSMesa context, snapshots (PNG through OpenImageIO,
-# SHA-256 digests), image files for textures.
-add_library(vrml_headless STATIC
-  src/render/context_osmesa.c
+# Snapshots (PNG through OpenImageIO, SHA-256 digests) and image files for
+# textures, with whatever GL context the program has: none is linked here.
+add_library(vrml_snapshot STATIC
   src/render/headless.c
   src/render/snapshot.c)
-target_link_libraries(vrml_headless PUBLIC vrml_gl vrml_image vrml_sha256 PkgConfig::OSMESA)
+target_link_libraries(vrml_snapshot PUBLIC vrml_gl vrml_image vrml_sha256)
+
+# Headless: the OSMesa context, and snapshots read straight from it.
+add_library(vrml_headless STATIC
+  src/render/context_osmesa.c
+  src/render/snapshot_osmesa.c)
+target_link_libraries(vrml_headless PUBLIC vrml_snapshot PkgConfig::OSMESA)
+
+# The player's window: GLFW (GLX) with a GL 3.3 core context. It never
+# shares a program with OSMesa (DESIGN 7: both in one give black frames).
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+add_library(vrml_window STATIC src/render/context_glfw.c)
+target_link_libraries(vrml_window PUBLIC vrml_glad PkgConfig::GLFW)
 
 add_executable(vrml-snap src/app/snap_main.c src/app/options.c src/app/snap_cmd.c)
 target_link_libraries(vrml-snap PRIVATE vrml_headless)
+
+# `vrml play` runs vrml-play beside it, as snap runs vrml-snap.
+add_executable(vrml-play src/app/play_main.c src/app/options.c src/app/play_cmd.c)
+target_link_libraries(vrml-play PRIVATE vrml_snapshot vrml_window)
 
 include(CTest)
 if(BUILD_TESTING)

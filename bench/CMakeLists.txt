@@ -12,3 +12,13 @@ target_link_libraries(bench_snap PRIVATE vrml_headless)
 
 add_executable(bench_script bench_script.c)
 target_link_libraries(bench_script PRIVATE vrml_nodes)
+
+add_executable(bench_pick bench_pick.c)
+target_link_libraries(bench_pick PRIVATE vrml_nodes)
+
+# The player's frame time in a window (bench/play.sh runs it under Xvfb).
+add_executable(bench_play bench_play.c)
+target_link_libraries(bench_play PRIVATE vrml_snapshot vrml_window)
+
+add_executable(bench_pointer bench_pointer.c)
+target_link_libraries(bench_pointer PRIVATE vrml_nodes)

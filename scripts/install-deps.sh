@@ -12,7 +12,7 @@ packages=(
   libopenimageio-dev              # image files
   duktape-dev                     # ECMAScript for Script nodes (built from its source)
   libfreetype-dev fontconfig fonts-dejavu-core  # Text
-  xvfb                            # window tests
+  xvfb xdotool                    # window tests (a display; the player driven by input)
 )
 sudo=
 if [ "$(id -u)" != 0 ]; then sudo=sudo; fi

@@ -28,6 +28,8 @@ vrml_unit_test(test_numbers)
 vrml_unit_test(test_writer)
 vrml_unit_test(test_events)
 vrml_unit_test(test_mesh)
+vrml_unit_test(test_mesh_bvh)
+vrml_unit_test(test_viewer)
 vrml_unit_test(test_small_stack)
 vrml_unit_test(test_unimplemented)
 vrml_unit_test(test_world_changes)
@@ -44,6 +46,8 @@ add_test(NAME corpus_trace COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus_trace.sh
          $<TARGET_FILE:vrml> ${CORPUS} ${CORPUS_SECONDS}0)
 add_test(NAME corpus_scripts COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus_scripts.sh
          $<TARGET_FILE:vrml> ${CORPUS} ${CMAKE_CURRENT_SOURCE_DIR}/corpus_script_errors.tsv ${CORPUS_SECONDS}0)
+add_test(NAME corpus_sensors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus_sensors.sh
+         $<TARGET_FILE:vrml> ${CORPUS} ${CORPUS_SECONDS}0)
 # The frame plan: the GL library's CPU part, run without a context.
 add_executable(test_plan test_plan.c)
 target_link_libraries(test_plan PRIVATE vrml_gl PkgConfig::CMOCKA)
@@ -87,13 +91,29 @@ set_tests_properties(test_render test_render_nodes test_animated test_geometry_e
   snap_determinism snap_determinism_script snap_out_folders PROPERTIES
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/render/lsan.supp")
 
+# The player (vrml-play) in a window under Xvfb: its --timeline snapshots
+# against snap's, byte for byte; a session driven by xdotool, recorded and
+# replayed (skipped without xdotool); its refusals. One Xvfb at a time;
+# label "window" (ctest -L window). In the sanitizer build the scripts
+# keep Mesa's DRI driver loaded for LeakSanitizer (see them); OSMesa's
+# leaks, for the snap runs, are suppressed as above.
+add_test(NAME play_timeline COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/play_timeline.sh
+         $<TARGET_FILE:vrml-play> $<TARGET_FILE:vrml-snap> ${PROJECT_SOURCE_DIR}/worlds)
+add_test(NAME play_record COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/play_record.sh
+         $<TARGET_FILE:vrml-play> $<TARGET_FILE:vrml-snap> $<TARGET_FILE:vrml>)
+add_test(NAME play_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/play_errors.sh
+         $<TARGET_FILE:vrml> $<TARGET_FILE:vrml-play> ${PROJECT_SOURCE_DIR}/worlds/animated_lights.wrl)
+set_tests_properties(play_timeline play_record play_errors PROPERTIES
+  LABELS window RESOURCE_LOCK xvfb SKIP_RETURN_CODE 77
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/render/lsan.supp")
+
 if(VRML_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
 # `ctest -L fast`: the unit tests and golden traces, a few seconds, for
 # the edit loop (no corpus, no GL). CI runs everything.
-set_tests_properties(test_catalog_spec test_parser test_numbers test_writer test_events test_mesh test_small_stack test_unimplemented
+set_tests_properties(test_catalog_spec test_parser test_numbers test_writer test_events test_mesh test_mesh_bvh test_viewer test_small_stack test_unimplemented
   test_world_changes test_scripts
   worlds_check golden_traces timeline_errors test_lighting test_sha256 test_cull test_plan
   PROPERTIES LABELS fast)

@@ -80,7 +80,7 @@ static void test_every_corpus_world_snaps(void **state)
          * rounding */
         if (ok) {
             Bound bound = { world_bound(w, BIND_VIEWPOINT), world_bound(w, BIND_NAVIGATION),
-                            world_bound(w, BIND_BACKGROUND), world_bound(w, BIND_FOG) };
+                            world_bound(w, BIND_BACKGROUND), world_bound(w, BIND_FOG), NULL, NULL, false };
             Frame f;
             static unsigned char images[2][W * H * 4];
             for (int k = 0; k < 2 && ok; k++) {

@@ -300,7 +300,7 @@ static void test_bound_viewpoint(void **state)
     assert_true(frame_collect(p.scene, NULL, &f)); /* no World: the first */
     assert_true(f.eye[0] == 0 && f.eye[1] == 0 && f.eye[2] == 10);
     frame_free(&f);
-    Bound b = { ((Node **)field_of(top_node(p.scene, 1), "children")->u.mf.data)[0], NULL, NULL, NULL };
+    Bound b = { ((Node **)field_of(top_node(p.scene, 1), "children")->u.mf.data)[0], NULL, NULL, NULL, NULL, NULL, false };
     assert_true(frame_collect(p.scene, &b, &f));
     assert_true(f.eye[0] == 1 && f.eye[1] == 7 && f.eye[2] == 13); /* (0,5,10) + (1,2,3) */
     frame_free(&f);

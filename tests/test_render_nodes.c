@@ -247,7 +247,7 @@ static void test_viewpoint_animated_by_route(void **state)
     for (int k = 0; k < 3; k++) {
         sim_clock_set(&clock, k);
         world_tick(w);
-        Bound b = { world_bound(w, BIND_VIEWPOINT), NULL, NULL, NULL };
+        Bound b = { world_bound(w, BIND_VIEWPOINT), NULL, NULL, NULL, NULL, NULL, false };
         assert_ptr_equal(b.viewpoint, top_node(p.scene, 0));
         Frame f;
         assert_true(frame_collect(p.scene, &b, &f));

@@ -93,27 +93,28 @@ static void test_only_the_parts_used(void **state)
                         "Shape { geometry Text {} }\n"
                         "DEF S Script { url \"javascript: function initialize() {}\" }\n"
                         "Sound { source AudioClip {} }\n"
-                        "Anchor { url \"next.wrl\" }\n"
+                        "Inline { url \"next.wrl\" }\n"
                         "TouchSensor {}\n"
                         "Shape { appearance Appearance { texture MovieTexture {} } geometry Box {} }\n";
     Parsed p;
     /* a trace: only what changes the events sent */
     warn_text(&p, world, MISSING_EVENTS);
-    assert_int_equal(p.diags.count, 3); /* Scripts run (issue 9) */
+    /* Scripts run (issue 9), sensors sense (issue 10) */
+    assert_int_equal(p.diags.count, 3);
     expect_warning(&p.diags.items[0], 4, 16, "AudioClip is not implemented yet");
-    expect_warning(&p.diags.items[1], 6, 1, "TouchSensor is not implemented yet");
+    expect_warning(&p.diags.items[1], 5, 1, "Inline is not implemented yet");
     expect_warning(&p.diags.items[2], 7, 41, "MovieTexture is not implemented yet");
     parsed_free(&p);
-    /* a snapshot, with no sound and no input: no Sound, no Anchor */
+    /* a snapshot, with no sound: no Sound */
     warn_text(&p, world, MISSING_DRAW | MISSING_EVENTS);
     assert_int_equal(p.diags.count, 4);
     expect_warning(&p.diags.items[0], 2, 18, "Text is not implemented yet");
     parsed_free(&p);
     /* a check: everything */
     warn_text(&p, world, MISSING_ANY);
-    assert_int_equal(p.diags.count, 6);
+    assert_int_equal(p.diags.count, 5);
     expect_warning(&p.diags.items[1], 4, 1, "Sound is not implemented yet");
-    expect_warning(&p.diags.items[3], 5, 1, "Anchor links are not implemented yet");
+    expect_warning(&p.diags.items[3], 5, 1, "Inline is not implemented yet");
     parsed_free(&p);
 }
 
@@ -146,7 +147,7 @@ static void test_nodes_gained_later(void **state)
     unimplemented_warn(&u, p.scene, 0, MISSING_ANY, &p.diags);
     assert_int_equal(p.diags.count, 2); /* warn_text's and this one's */
     size_t first = p.scene->node_count;
-    const char *more = "#VRML V2.0 utf8\nShape { geometry Text {} }\nTouchSensor {}\n";
+    const char *more = "#VRML V2.0 utf8\nShape { geometry Text {} }\nSound {}\n";
     Scene *gained = vrml_parse_memory(&p.reg, "more.wrl", more, strlen(more), &p.diags);
     assert_non_null(gained);
     Value roots;
@@ -155,7 +156,7 @@ static void test_nodes_gained_later(void **state)
     value_free(&roots);
     unimplemented_warn(&u, p.scene, first, MISSING_ANY, &p.diags);
     assert_int_equal(p.diags.count, 3);
-    expect_warning_in(&p.diags.items[2], "more.wrl", 3, 1, "TouchSensor is not implemented yet");
+    expect_warning_in(&p.diags.items[2], "more.wrl", 3, 1, "Sound is not implemented yet");
     /* nothing new: nothing more */
     unimplemented_warn(&u, p.scene, 0, MISSING_ANY, &p.diags);
     assert_int_equal(p.diags.count, 3);

@@ -6,5 +6,6 @@
 
 int cmd_trace(const Registry *reg, int argc, char **argv);
 int cmd_snap(const Registry *reg, int argc, char **argv);
+int cmd_play(const Registry *reg, int argc, char **argv);
 
 #endif

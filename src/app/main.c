@@ -23,36 +23,41 @@ static int usage(FILE *out)
           "                            run on a simulated clock, print delivered events\n"
           "       vrml snap FILE --out DIR [--at T,...] [--every S --until U] [--timeline FILE]\n"
           "                            [--size WxH] [--viewpoint NAME] [--fields A.x,...] [--aa]\n"
-          "                            render headless images and a state log\n", out);
+          "                            render headless images and a state log\n"
+          "       vrml play FILE [--size WxH] [--viewpoint NAME] [--record FILE]\n"
+          "                      [--timeline FILE [--step DT] --out DIR]\n"
+          "                            the world in a window, in real time\n", out);
     return out == stdout ? 0 : 2;
 }
 
 /* `vrml snap` is the vrml-snap program beside this one, so that check,
- * print and trace never load OSMesa and OpenImageIO. */
-static int run_snap(int argc, char **argv)
+ * print and trace never load OSMesa and OpenImageIO; `vrml play` is
+ * vrml-play, which links GLFW and never OSMesa (DESIGN 7). */
+static int run_program(int argc, char **argv)
 {
     char self[4096], path[4200];
     ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
     if (n <= 0) {
-        fprintf(stderr, "vrml snap: cannot find this program's folder\n");
+        fprintf(stderr, "vrml %s: cannot find this program's folder\n", argv[1]);
         return 2;
     }
     self[n] = '\0';
     char *slash = strrchr(self, '/');
     if (slash)
         *slash = '\0';
-    snprintf(path, sizeof path, "%s/vrml-snap", self);
+    const char *cmd = argv[1];
+    snprintf(path, sizeof path, "%s/vrml-%s", self, cmd);
     argv[1] = path;
     execv(path, argv + 1);
-    fprintf(stderr, "vrml snap: cannot run %s: %s\n", path, strerror(errno));
+    fprintf(stderr, "vrml %s: cannot run %s: %s\n", cmd, path, strerror(errno));
     (void)argc;
     return 2;
 }
 
 int main(int argc, char **argv)
 {
-    if (argc >= 2 && strcmp(argv[1], "snap") == 0)
-        return run_snap(argc, argv);
+    if (argc >= 2 && (strcmp(argv[1], "snap") == 0 || strcmp(argv[1], "play") == 0))
+        return run_program(argc, argv);
     if (argc == 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0))
         return usage(stdout);
     bool trace = argc >= 2 && strcmp(argv[1], "trace") == 0;

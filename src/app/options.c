@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 bool option_number(const char *s, double *out)
 {
@@ -13,6 +14,37 @@ bool option_number(const char *s, double *out)
     errno = 0;
     *out = strtod(s, &end);
     return end != s && *end == '\0' && !errno && isfinite(*out);
+}
+
+bool option_size(const char *s, int *width, int *height)
+{
+    int w, h;
+    char tail;
+    if (sscanf(s, "%dx%d%c", &w, &h, &tail) != 2 || w < 1 || h < 1 || w > 8192 || h > 8192)
+        return false;
+    *width = w;
+    *height = h;
+    return true;
+}
+
+bool make_folders(const char *path)
+{
+    char buf[4096];
+    size_t n = strlen(path);
+    if (n == 0 || n >= sizeof buf) {
+        errno = ENAMETOOLONG;
+        return false;
+    }
+    memcpy(buf, path, n + 1);
+    for (char *p = buf + 1; *p; p++) {
+        if (*p != '/')
+            continue;
+        *p = '\0';
+        if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+            return false;
+        *p = '/';
+    }
+    return mkdir(buf, 0777) == 0 || errno == EEXIST;
 }
 
 int compare_doubles(const void *a, const void *b)

@@ -13,6 +13,11 @@ bool option_number(const char *s, double *out);
  * past its value), 0 when it is another option, -1 after an error
  * message (cmd names the command). */
 int option_script(const char *cmd, int argc, char **argv, int *k, ScriptOptions *o);
+/* --size WxH: both from 1 to 8192. */
+bool option_size(const char *s, int *width, int *height);
+/* mkdir -p: the folder and those above it that are missing (snap and
+ * play's --out); false with errno set. */
+bool make_folders(const char *path);
 /* qsort order of doubles, ascending. */
 int compare_doubles(const void *a, const void *b);
 

@@ -12,9 +12,11 @@
 #include "options.h"
 
 #include "../core/parser.h"
+#include "../events/bindable.h"
 #include "../events/timeline.h"
 #include "../events/world.h"
 #include "../nodes/catalog.h"
+#include "../nodes/interaction.h"
 #include "../nodes/unimplemented.h"
 #include "../render/context.h"
 #include "../render/headless.h"
@@ -24,7 +26,6 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 typedef struct {
@@ -52,27 +53,6 @@ static bool add_time(Times *t, double v)
         return false;
     t->at[t->nat++] = v;
     return true;
-}
-
-/* mkdir -p: the folder and those above it that are missing (issue 15). */
-static bool make_folders(const char *path)
-{
-    char buf[4096];
-    size_t n = strlen(path);
-    if (n == 0 || n >= sizeof buf) {
-        errno = ENAMETOOLONG;
-        return false;
-    }
-    memcpy(buf, path, n + 1);
-    for (char *p = buf + 1; *p; p++) {
-        if (*p != '/')
-            continue;
-        *p = '\0';
-        if (mkdir(buf, 0777) != 0 && errno != EEXIST)
-            return false;
-        *p = '/';
-    }
-    return mkdir(buf, 0777) == 0 || errno == EEXIST;
 }
 
 static int usage(void)
@@ -123,8 +103,7 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
                 goto done;
             }
         } else if (strcmp(a, "--size") == 0) {
-            if (sscanf(argv[++k], "%dx%d", &width, &height) != 2 || width < 1 || height < 1 ||
-                width > 8192 || height > 8192) {
+            if (!option_size(argv[++k], &width, &height)) {
                 fprintf(stderr, "vrml snap: --size wants WxH (1-8192), found '%s'\n", argv[k]);
                 goto done;
             }
@@ -197,7 +176,7 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
     diag_init(&runtime);
     Printer printer = { false };
     diag_set_sink(&runtime, print_diag, &printer);
-    if (!w || !scripting_configure(w, &script)) {
+    if (!w || !scripting_configure(w, &script) || !interaction_attach(w, width, height)) {
         fprintf(stderr, "vrml snap: out of memory\n");
         goto cleanup;
     }
@@ -210,13 +189,16 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
         for (size_t k = 0; k < tl.count; k++) {
             if (tl.items[k].snap)
                 add_time(&snaps, tl.items[k].t);
+            else if (tl.items[k].input)
+                interaction_send(w, &tl.items[k].in, tl.items[k].t);
             else
                 world_send(w, tl.items[k].node, tl.items[k].field, &tl.items[k].value, tl.items[k].t);
         }
     }
     if (viewpoint) {
-        /* --viewpoint NAME: that Viewpoint gets set_bind TRUE as the world
-         * starts, after the file's first one was bound (4.6.10) */
+        /* --viewpoint NAME: the initial view instead of the file's first
+         * Viewpoint, which is not bound (6.53, as "#NAME" in a URL): it
+         * gets set_bind TRUE as the world starts */
         Node *vp = world_find(w, viewpoint);
         if (!vp || vp->type->standard != STANDARD_Viewpoint) {
             fprintf(stderr, "vrml snap: no Viewpoint named '%s'\n", viewpoint);
@@ -225,6 +207,7 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
         Value on;
         value_init(&on, VT_SFBool);
         on.u.b = true;
+        world_skip_first_bind(w, BIND_VIEWPOINT);
         world_send(w, vp, F_Viewpoint_set_bind, &on, -INFINITY);
     }
     if (snaps.nat == 0) {

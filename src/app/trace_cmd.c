@@ -1,15 +1,20 @@
 /* vrml trace WORLD [--until T] [--step S] [--start T0] [--timeline FILE]
+ *                  [--size WxH] [--viewpoint NAME]
  *                  [--script-timeout S] [--script-memory MB]
  * Runs the world on a simulated clock and prints every event delivered
  * along a ROUTE (and every timeline event), one line each. Ticks are at
  * T0 + k*step (by multiplication, never a running sum) up to --until,
- * plus the timeline's times. */
+ * plus the timeline's times. Picking needs the camera: the image size
+ * (--size, 640x480 by default) and the Viewpoint (--viewpoint). */
 #include "commands.h"
 #include "options.h"
 
 #include "../core/parser.h"
+#include "../events/bindable.h"
 #include "../events/timeline.h"
 #include "../events/world.h"
+#include "../nodes/catalog.h"
+#include "../nodes/interaction.h"
 #include "../nodes/unimplemented.h"
 
 #include <errno.h>
@@ -17,9 +22,19 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* Warnings of the running world (an Anchor URL that cannot be used), as
+ * they come. */
+static void print_warning(void *user, const Diag *d)
+{
+    (void)user;
+    fflush(stdout);
+    diag_print_one(d, stderr);
+}
+
 int cmd_trace(const Registry *reg, int argc, char **argv)
 {
-    const char *path = NULL, *timeline_path = NULL;
+    const char *path = NULL, *timeline_path = NULL, *viewpoint = NULL;
+    int width = 640, height = 480;
     double until = NAN, step = 0.1, start = 0.0;
     ScriptOptions script;
     script_options_default(&script);
@@ -32,12 +47,20 @@ int cmd_trace(const Registry *reg, int argc, char **argv)
             continue;
         double *num = strcmp(a, "--until") == 0 ? &until : strcmp(a, "--step") == 0 ? &step
                     : strcmp(a, "--start") == 0 ? &start : NULL;
-        if (num || strcmp(a, "--timeline") == 0) {
+        bool text = strcmp(a, "--timeline") == 0 || strcmp(a, "--size") == 0 || strcmp(a, "--viewpoint") == 0;
+        if (num || text) {
             if (k + 1 >= argc) {
                 fprintf(stderr, "vrml trace: %s needs a value\n", a);
                 return 2;
             }
-            if (!num) {
+            if (strcmp(a, "--size") == 0) {
+                if (!option_size(argv[++k], &width, &height)) {
+                    fprintf(stderr, "vrml trace: --size wants WxH (1-8192), found '%s'\n", argv[k]);
+                    return 2;
+                }
+            } else if (strcmp(a, "--viewpoint") == 0) {
+                viewpoint = argv[++k];
+            } else if (!num) {
                 timeline_path = argv[++k];
             } else if (!option_number(argv[++k], num)) {
                 fprintf(stderr, "vrml trace: %s wants a number, found '%s'\n", a, argv[k]);
@@ -55,6 +78,7 @@ int cmd_trace(const Registry *reg, int argc, char **argv)
     }
     if (!path) {
         fprintf(stderr, "usage: vrml trace WORLD [--until T] [--step S] [--start T0] [--timeline FILE]\n"
+                        "                  [--size WxH] [--viewpoint NAME]\n"
                         "                  [--script-timeout SECONDS] [--script-memory MB]\n");
         return 2;
     }
@@ -81,10 +105,28 @@ int cmd_trace(const Registry *reg, int argc, char **argv)
     int rc = 0;
     double *times = NULL;
     script.frame_rate = 1.0 / step;
-    if (!w || !scripting_configure(w, &script)) {
+    DiagList runtime;
+    diag_init(&runtime);
+    diag_set_sink(&runtime, print_warning, NULL);
+    if (!w || !scripting_configure(w, &script) || !interaction_attach(w, width, height)) {
         fprintf(stderr, "vrml trace: out of memory\n");
         rc = 1;
         goto done;
+    }
+    world_report_to(w, &runtime);
+    if (viewpoint) {
+        /* --viewpoint NAME: the initial view instead of the file's first
+         * Viewpoint, which is not bound (6.53, as "#NAME" in a URL): it
+         * gets set_bind TRUE as the world starts */
+        Node *vp = world_find(w, viewpoint);
+        if (!vp || vp->type->standard != STANDARD_Viewpoint) {
+            fprintf(stderr, "vrml trace: no Viewpoint named '%s'\n", viewpoint);
+            rc = 2;
+            goto done;
+        }
+        Value on = { .type = VT_SFBool, .u.b = true };
+        world_skip_first_bind(w, BIND_VIEWPOINT);
+        world_send(w, vp, F_Viewpoint_set_bind, &on, -INFINITY);
     }
     if (timeline_path && !timeline_load(timeline_path, w, &tl, &diags)) {
         diag_print(&diags, stderr);
@@ -111,7 +153,9 @@ int cmd_trace(const Registry *reg, int argc, char **argv)
         times[k] = start + (double)k * step;
     for (size_t k = 0; k < tl.count; k++) {
         times[ticks + k] = tl.items[k].t;
-        if (!tl.items[k].snap)
+        if (tl.items[k].input)
+            interaction_send(w, &tl.items[k].in, tl.items[k].t);
+        else if (!tl.items[k].snap)
             world_send(w, tl.items[k].node, tl.items[k].field, &tl.items[k].value, tl.items[k].t);
     }
     qsort(times, ntimes, sizeof *times, compare_doubles);
@@ -131,6 +175,7 @@ done:
     free(times);
     timeline_free(&tl);
     world_free(w);
+    diag_free(&runtime);
     scene_free(scene);
     return rc;
 }

@@ -32,7 +32,7 @@ struct NodeBehaviour; /* filled in by later layers (events, nodes) */
     X(children) X(translation) X(rotation) X(scale) X(scaleOrientation) X(center) X(geometry)         \
     X(appearance) X(material) X(texture) X(textureTransform) X(diffuseColor) X(specularColor)         \
     X(emissiveColor) X(ambientIntensity) X(shininess) X(transparency) X(coord) X(normal) X(color)     \
-    X(texCoord) X(choice) X(whichChoice) X(level)
+    X(texCoord) X(choice) X(whichChoice) X(level) X(enabled)
 typedef enum {
 #define WELL_KNOWN_ENUM(name) WF_##name,
     WELL_KNOWN_FIELDS(WELL_KNOWN_ENUM)

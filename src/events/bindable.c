@@ -122,3 +122,9 @@ void bindable_tell_tops(World *w)
             send_bound(w, s->nodes[s->count - 1], true);
     }
 }
+
+void world_skip_first_bind(World *w, BindKind kind)
+{
+    if (kind < BIND_KINDS)
+        w->skip_first_bind[kind] = true;
+}

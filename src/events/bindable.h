@@ -15,6 +15,13 @@ BindKind bind_kind_of(const Node *n);
  * isBound (and a Viewpoint bindTime) now. */
 void world_bind(World *w, Node *n, bool bind);
 
+/* 4.6.10 rule 4 (the file's first node of the kind is bound at the
+ * first tick) left out for that kind: the caller binds another one, as
+ * 6.53 says of a "#ViewpointName" in the world's URL (the command's
+ * --viewpoint NAME), which is then the only one bound. Before the first
+ * tick. */
+void world_skip_first_bind(World *w, BindKind kind);
+
 /* The bound node of a kind (top of its stack), or NULL when the stack is
  * empty and the type's defaults apply. */
 Node *world_bound(const World *w, BindKind kind);

@@ -155,7 +155,11 @@ static void run_cascade(World *w)
     w->in_cascade = true;
     for (;;) {
         if (!w->qcount) {
-            if (w->ext && w->ext->cascade_end && w->ext->cascade_end(w, w->ext_data) && w->qcount)
+            bool more = false;
+            for (int k = 0; k < w->next; k++)
+                if (w->ext[k].ops->cascade_end && w->ext[k].ops->cascade_end(w, w->ext[k].data))
+                    more = true;
+            if (more && w->qcount)
                 continue;
             break;
         }
@@ -194,7 +198,24 @@ bool world_send(World *w, Node *n, int field, const Value *v, double t)
     p->node = n;
     p->field = field;
     p->t = t;
+    p->call = NULL;
+    p->arg = NULL;
     w->npending++;
+    return true;
+}
+
+bool world_send_call(World *w, double t, void (*call)(World *w, void *arg), void *arg)
+{
+    Value none;
+    value_init(&none, VT_SFBool);
+    if (!world_send(w, NULL, 0, &none, t))
+        return false;
+    for (size_t k = w->pending_done; k < w->npending; k++)
+        if (!w->pending[k].node && !w->pending[k].call) {
+            w->pending[k].call = call;
+            w->pending[k].arg = arg;
+            break;
+        }
     return true;
 }
 
@@ -208,11 +229,17 @@ void world_tick(World *w)
         w->epoch++;
     w->started = true;
     w->now = now;
-    if (first && w->ext && w->ext->start) {
+    if (first) {
         /* 4.12.3: Scripts' initialize() before any other event; their
          * events come before (a round of 4.10.4 of their own) */
-        w->ext->start(w, w->ext_data);
-        w->epoch++;
+        bool any = false;
+        for (int k = 0; k < w->next; k++)
+            if (w->ext[k].ops->start) {
+                w->ext[k].ops->start(w, w->ext[k].data);
+                any = true;
+            }
+        if (any)
+            w->epoch++;
     }
     if (first) {
         /* 4.6.10 rule 4: the first node of each bindable kind in the
@@ -221,7 +248,7 @@ void world_tick(World *w)
         for (size_t k = 0; k < w->file_nodes; k++) {
             Node *n = w->scene->nodes[k];
             BindKind kind = n ? bind_kind_of(n) : BIND_KINDS;
-            if (kind != BIND_KINDS && !n->is_template && !done[kind]) {
+            if (kind != BIND_KINDS && !n->is_template && !done[kind] && !w->skip_first_bind[kind]) {
                 done[kind] = true;
                 world_bind(w, n, true);
             }
@@ -237,6 +264,13 @@ void world_tick(World *w)
          * after this one and may move the array */
         Pending p = w->pending[done++];
         w->pending_done = done;
+        if (!p.node) {
+            /* input (world_send_call): each eventOut the sensors emit
+             * starts a cascade of its own (4.10.3) */
+            p.call(w, p.arg);
+            value_free(&p.value);
+            continue;
+        }
         FieldRt *f = world_field_rt(w, p.node, p.field);
         if (f && f->in_epoch != w->epoch) {
             Delivery d = { p.node, p.field, NULL, NULL, p.value };
@@ -261,6 +295,11 @@ void world_tick(World *w)
     w->in_tick = true;
     for (size_t k = 0; k < w->ntimed; k++)
         w->timed[k]->type->behaviour->tick(w, w->timed[k], now);
+    /* the extensions' sensors (the environment sensors), which see the
+     * frame as the time-dependent nodes left it */
+    for (int k = 0; k < w->next; k++)
+        if (w->ext[k].ops->tick)
+            w->ext[k].ops->tick(w, w->ext[k].data, now);
     /* then those a later cascade started (4.6.9), in the order asked;
      * their events may start more */
     for (size_t k = 0; k < w->nagain; k++)
@@ -285,10 +324,15 @@ void world_tick_again(World *w, Node *n)
 
 void world_end(World *w)
 {
-    if (!w->started || !w->ext || !w->ext->end)
+    bool any = false;
+    for (int k = 0; k < w->next; k++)
+        any |= w->ext[k].ops->end != NULL;
+    if (!w->started || !any)
         return;
     world_enter(w);
     w->epoch++;
-    w->ext->end(w, w->ext_data);
+    for (int k = 0; k < w->next; k++)
+        if (w->ext[k].ops->end)
+            w->ext[k].ops->end(w, w->ext[k].data);
     world_leave(w);
 }

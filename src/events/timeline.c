@@ -102,8 +102,8 @@ static bool parse_line(World *w, char *line, TimelineEntry *e, char *err, size_t
         return true;
     }
     if (strncmp(p, "set", 3) != 0 || (p[3] != ' ' && p[3] != '\t')) {
-        snprintf(err, n, "expected 'set' or 'snap' after the time");
-        return false;
+        e->input = true; /* pointer, press, ...: or an error that names them */
+        return input_parse(p, &e->in, err, n);
     }
     p = skip_space(p + 3);
     char *dot = strchr(p, '.');

@@ -1,17 +1,21 @@
-/* Timeline files for trace and snap: lines "AT set NODE.FIELD VALUE" (an
- * event into an eventIn or exposedField at time AT) and "AT snap" (the
- * render issue), and comments from a '#' at the start of a line or after
+/* Timeline files for trace, snap and play: lines "AT set NODE.FIELD
+ * VALUE" (an event into an eventIn or exposedField at time AT), "AT snap"
+ * (a snapshot), the input lines of input.h ("AT pointer X Y", "AT press",
+ * ...), and comments from a '#' at the start of a line or after
  * white space, outside quoted strings. NODE is a trace label
  * (world_label), so "Shape#3" works. */
 #ifndef VRML_TIMELINE_H
 #define VRML_TIMELINE_H
 
 #include "../core/diag.h"
+#include "input.h"
 #include "world.h"
 
 typedef struct {
     double t;
     bool snap;       /* "AT snap" */
+    bool input;      /* an input line: in */
+    Input in;
     Node *node;      /* "AT set": where the event goes */
     int field;
     Value value;

@@ -111,6 +111,13 @@ void world_report_to(World *w, DiagList *diags) { w->diags = diags; }
 
 void world_warn(World *w, const char *what) { world_report(w, "%s", what); }
 
+void world_warn_at(World *w, const Node *n, const char *what)
+{
+    if (w->diags)
+        diag_add(w->diags, DIAG_WARNING, n ? scene_node_url(w->scene, n) : w->scene->url, n ? n->line : 0,
+                 n ? n->col : 0, "%s", what);
+}
+
 uint32_t world_next_serial(World *w, const char *type)
 {
     uintptr_t n = (uintptr_t)name_map_get(&w->type_counts, type) + 1;
@@ -148,15 +155,27 @@ void node_rt_free(NodeRt *r)
     free(r->label);
 }
 
-void world_extend(World *w, const WorldExtension *ops, void *data)
+bool world_extend(World *w, const WorldExtension *ops, void *data)
 {
-    w->ext = ops;
-    w->ext_data = data;
+    for (int k = 0; k < w->next; k++)
+        if (w->ext[k].ops == ops) {
+            if (ops->free && w->ext[k].data != data)
+                ops->free(w->ext[k].data);
+            w->ext[k].data = data;
+            return true;
+        }
+    if (w->next == WORLD_MAX_EXTENSIONS)
+        return false;
+    w->ext[w->next++] = (Extension){ ops, data };
+    return true;
 }
 
 void *world_extension(const World *w, const WorldExtension *ops)
 {
-    return w->ext == ops ? w->ext_data : NULL;
+    for (int k = 0; k < w->next; k++)
+        if (w->ext[k].ops == ops)
+            return w->ext[k].data;
+    return NULL;
 }
 
 uint32_t world_cascade_number(const World *w) { return w->cascade; }
@@ -172,8 +191,9 @@ void world_free(World *w)
         if (n && !n->is_template && b && b->destroy && w->rt[k].state)
             b->destroy(w, n);
     }
-    if (w->ext && w->ext->free)
-        w->ext->free(w->ext_data);
+    for (int k = w->next - 1; k >= 0; k--)
+        if (w->ext[k].ops->free)
+            w->ext[k].ops->free(w->ext[k].data);
     for (size_t k = 0; k < w->nrt; k++)
         node_rt_free(&w->rt[k]);
     for (size_t k = 0; k < w->qcount; k++)

@@ -58,6 +58,10 @@ void world_free(World *w);
  * memory, nodes it could not take in): warnings; NULL (the default)
  * keeps none. */
 void world_report_to(World *w, DiagList *diags);
+/* A warning there (for behaviours: an Anchor URL that cannot be used),
+ * at node n's statement when n is not NULL. */
+void world_warn(World *w, const char *what);
+void world_warn_at(World *w, const Node *n, const char *what);
 
 /* A world that grows and shrinks while it runs (Inline, Script):
  * world_adopt takes in every node and route the scene gained since the
@@ -86,6 +90,12 @@ void world_tick(World *w);
  * time t (timeline, user input). It counts as the first event to its
  * eventIn, and is traced as "T - LABEL.FIELD VALUE". */
 bool world_send(World *w, Node *n, int field, const Value *v, double t);
+
+/* Queues input from outside (a pointer move, a key: the interaction
+ * extension) for the frame at time t, in order with world_send's events:
+ * call(w, arg) runs then, and each eventOut it emits (world_emit) starts
+ * a cascade of its own, as a sensor's do. arg stays the caller's. */
+bool world_send_call(World *w, double t, void (*call)(World *w, void *arg), void *arg);
 
 /* The current timestamp (valid during a frame). */
 double world_now(const World *w);
@@ -128,6 +138,9 @@ typedef struct {
     /* A cascade's queue ran empty: true when it queued more events
      * (4.12.4: eventsProcessed), which continue the same cascade. */
     bool (*cascade_end)(World *w, void *data);
+    /* Each tick after the time-dependent nodes (phase 3): sensors that
+     * watch the frame, not the clock (4.6.7.2 environment sensors). */
+    void (*tick)(World *w, void *data, double now);
     /* world_end: the run ends (shutdown). */
     void (*end)(World *w, void *data);
     /* Nodes are about to leave (world_release; gone by node id, up to
@@ -139,9 +152,12 @@ typedef struct {
     void (*free)(void *data);
 } WorldExtension;
 
-/* Installs the extension (one; the world frees data with ops->free).
- * world_extension gives data back when ops is the one installed. */
-void world_extend(World *w, const WorldExtension *ops, void *data);
+#define WORLD_MAX_EXTENSIONS 4
+/* Installs an extension (up to WORLD_MAX_EXTENSIONS, each ops once: a
+ * second call replaces the data; the world frees data with ops->free).
+ * Hooks run in the order installed. False when there is no room.
+ * world_extension gives the data installed with ops, or NULL. */
+bool world_extend(World *w, const WorldExtension *ops, void *data);
 void *world_extension(const World *w, const WorldExtension *ops);
 
 /* The run ends, at the time of its last tick: the extension's end, in a

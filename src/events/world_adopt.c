@@ -170,7 +170,7 @@ static bool release_set(World *w, Node *const *nodes, size_t n, bool *gone)
         for (size_t k = 0; ok && k < w->npending; k++) {
             const Pending *p = &w->pending[k];
             size_t before = wk.count;
-            if (!gone[p->node->id] || kept[p->node->id])
+            if (p->node && (!gone[p->node->id] || kept[p->node->id]))
                 ok = push_value(&wk, kept, &p->value);
             more = more || wk.count > before;
         }
@@ -234,7 +234,7 @@ static void release_now(World *w, bool *gone)
      * a node that goes are dropped */
     size_t kept = 0;
     for (size_t k = 0; k < w->npending; k++) {
-        if (gone[w->pending[k].node->id])
+        if (w->pending[k].node && gone[w->pending[k].node->id])
             value_free(&w->pending[k].value);
         else
             w->pending[kept++] = w->pending[k];
@@ -290,13 +290,18 @@ void world_release(World *w, Node *const *nodes, size_t n)
         free(gone);
         return;
     }
-    if (w->ext && w->ext->leaving) {
+    bool any_leaving = false;
+    for (int k = 0; k < w->next; k++)
+        any_leaving |= w->ext[k].ops->leaving != NULL;
+    if (any_leaving) {
         /* 4.12.3: Scripts that go run shutdown() first; what it sends to
          * the nodes that go with them is not delivered */
         w->busy++;
         w->gone = gone;
         w->ngone = count;
-        w->ext->leaving(w, w->ext_data, gone, count);
+        for (int k = 0; k < w->next; k++)
+            if (w->ext[k].ops->leaving)
+                w->ext[k].ops->leaving(w, w->ext[k].data, gone, count);
         w->gone = NULL;
         w->busy--;
         /* what shutdown() did (nodes made, references given to nodes that
@@ -315,8 +320,9 @@ void world_release(World *w, Node *const *nodes, size_t n)
                 w->releasing[keep++] = w->releasing[k];
         w->nreleasing = keep;
     }
-    if (w->ext && w->ext->released)
-        w->ext->released(w, w->ext_data, gone, w->scene->node_count);
+    for (int k = 0; k < w->next; k++)
+        if (w->ext[k].ops->released)
+            w->ext[k].ops->released(w, w->ext[k].data, gone, w->scene->node_count);
     release_now(w, gone);
     free(gone);
     if (w->nreleasing && !w->busy)

@@ -42,11 +42,18 @@ typedef struct {
 } Delivery;
 
 typedef struct {
-    Node *node;
+    Node *node;              /* NULL: a call (world_send_call) */
     int field;
     double t;
     Value value;
+    void (*call)(World *w, void *arg);
+    void *arg;
 } Pending;
+
+typedef struct {
+    const WorldExtension *ops;
+    void *data;
+} Extension;
 
 typedef struct {
     Node **nodes;            /* bottom to top */
@@ -58,6 +65,7 @@ typedef struct {
 
 struct World {
     BindStack bind[4];       /* by BindKind (bindable.h) */
+    bool skip_first_bind[4]; /* world_skip_first_bind */
     Scene *scene;
     const Clock *clock;
     NodeRt *rt;              /* by node id */
@@ -79,8 +87,8 @@ struct World {
     uint32_t cascade;        /* world_cascade_number */
     const bool *gone;        /* nodes leaving (by id, up to ngone): */
     size_t ngone;            /* no event reaches them */
-    const WorldExtension *ext;
-    void *ext_data;
+    Extension ext[WORLD_MAX_EXTENSIONS]; /* in the order installed */
+    int next;
     uint32_t epoch;
     double now;
     bool started;
@@ -99,8 +107,6 @@ struct World {
 
 NodeRt *world_rt(World *w, const Node *n);
 void node_rt_free(NodeRt *r);
-/* A warning (world_report_to); what: the message. */
-void world_warn(World *w, const char *what);
 void world_report(World *w, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 FieldRt *world_field_rt(World *w, const Node *n, int field);
 bool world_attach_route(World *w, Route *r);

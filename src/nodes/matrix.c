@@ -25,24 +25,30 @@ void mat4_mul(const Mat4 *a, const Mat4 *b, Mat4 *out)
     *out = r;
 }
 
+/* Translation and scale touch only what they change, with the sums
+ * mat4_mul would form in its order (the 0.0 + first, which makes a -0
+ * +0, kept), so the results are bit for bit those of the full product
+ * of finite matrices: the scene walk does one per Transform field. */
 void mat4_translate(Mat4 *a, double x, double y, double z)
 {
-    Mat4 t;
-    mat4_identity(&t);
-    t.m[12] = x;
-    t.m[13] = y;
-    t.m[14] = z;
-    mat4_mul(a, &t, a);
+    double *m = a->m;
+    for (int row = 0; row < 4; row++) {
+        m[12 + row] = 0.0 + m[row] * x + m[4 + row] * y + m[8 + row] * z + m[12 + row];
+        m[row] += 0.0;
+        m[4 + row] += 0.0;
+        m[8 + row] += 0.0;
+    }
 }
 
 void mat4_scale(Mat4 *a, double x, double y, double z)
 {
-    Mat4 s;
-    mat4_identity(&s);
-    s.m[0] = x;
-    s.m[5] = y;
-    s.m[10] = z;
-    mat4_mul(a, &s, a);
+    double *m = a->m;
+    for (int row = 0; row < 4; row++) {
+        m[row] = 0.0 + m[row] * x;
+        m[4 + row] = 0.0 + m[4 + row] * y;
+        m[8 + row] = 0.0 + m[8 + row] * z;
+        m[12 + row] += 0.0;
+    }
 }
 
 /* Rotation about a (normalised here) axis, right-handed (5.8). */

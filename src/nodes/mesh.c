@@ -82,3 +82,16 @@ const float *mesh_property(const Node *n, int field, int type, int values, size_
         return NULL;
     return mesh_floats(p, values, count);
 }
+
+uint32_t mesh_signature(const Node *n)
+{
+    uint32_t s = n->changes * 2654435761u;
+    static const WellKnownField parts[] = { WF_coord, WF_normal, WF_color, WF_texCoord };
+    for (int k = 0; k < 4; k++) {
+        const Value *v = n->type->well_known[parts[k]] >= 0 ? &n->values[n->type->well_known[parts[k]]] : NULL;
+        const Node *p = v && v->type == VT_SFNode ? mesh_resolve(v->u.node) : NULL;
+        if (p)
+            s += (p->changes + 1u) * (uint32_t)(k + 3) * 40503u + (uint32_t)p->id;
+    }
+    return s;
+}

@@ -75,6 +75,10 @@ typedef struct {
  * are skipped, never read out of bounds. */
 bool mesh_build(const Node *geometry, Mesh *out, DiagList *diags, const char *file);
 void mesh_free(Mesh *m);
+/* What a mesh depends on: the geometry node and its coord, normal, color
+ * and texCoord nodes; the number changes when one of them does
+ * (Node.changes), so caches know when to build again. */
+uint32_t mesh_signature(const Node *geometry);
 /* Merges vertices whose attributes are bit-identical (mesh_build does it
  * before it returns); indices are rewritten, order is kept. */
 void mesh_weld(Mesh *m);

@@ -15,18 +15,14 @@ static bool has_panorama(const Node *n)
     return false;
 }
 
-/* The issues that will implement each: interaction (sensors, Anchor),
- * URLs (Inline), media (Text, Background images, MovieTexture,
- * sound). */
+/* The issues that will implement each: URLs (Inline), media (Text,
+ * Background images, MovieTexture, sound). */
 #define NOT_YET "is not implemented yet: "
 #define NOT_SENT "it sends no events"
-#define SENSOR { .missing = NOT_YET NOT_SENT, .missing_in = MISSING_EVENTS }
+#define POINTER_SENSOR { .behaviour = &pointer_sensor_behaviour }
 
 static const NodeTraits traits[STANDARD_COUNT] = {
-    [STANDARD_Anchor] = { .behaviour = &grouping_behaviour,
-                          .missing = "links are not implemented yet: its url is not followed when chosen; "
-                                     "its children are drawn",
-                          .missing_in = MISSING_INPUT },
+    [STANDARD_Anchor] = { .behaviour = &grouping_behaviour },
     [STANDARD_AudioClip] = { .missing = NOT_YET "no sound is loaded or played, and " NOT_SENT,
                              .missing_in = MISSING_EVENTS | MISSING_SOUND },
     [STANDARD_Background] = { .behaviour = &background_behaviour,
@@ -40,7 +36,7 @@ static const NodeTraits traits[STANDARD_COUNT] = {
     [STANDARD_ColorInterpolator] = { .behaviour = &color_interpolator_behaviour },
     [STANDARD_Cone] = { .mesh = mesh_build_cone },
     [STANDARD_CoordinateInterpolator] = { .behaviour = &coordinate_interpolator_behaviour },
-    [STANDARD_CylinderSensor] = SENSOR,
+    [STANDARD_CylinderSensor] = POINTER_SENSOR,
     [STANDARD_Cylinder] = { .mesh = mesh_build_cylinder },
     [STANDARD_ElevationGrid] = { .behaviour = &geometry_events_behaviour, .mesh = mesh_build_elevation_grid },
     [STANDARD_Extrusion] = { .behaviour = &geometry_events_behaviour, .mesh = mesh_build_extrusion },
@@ -55,21 +51,19 @@ static const NodeTraits traits[STANDARD_COUNT] = {
     [STANDARD_NavigationInfo] = { .behaviour = &navigation_info_behaviour },
     [STANDARD_NormalInterpolator] = { .behaviour = &normal_interpolator_behaviour },
     [STANDARD_OrientationInterpolator] = { .behaviour = &orientation_interpolator_behaviour },
-    [STANDARD_PlaneSensor] = SENSOR,
+    [STANDARD_PlaneSensor] = POINTER_SENSOR,
     [STANDARD_PointSet] = { .mesh = mesh_build_point_set },
     [STANDARD_PositionInterpolator] = { .behaviour = &position_interpolator_behaviour },
-    [STANDARD_ProximitySensor] = SENSOR,
     [STANDARD_ScalarInterpolator] = { .behaviour = &scalar_interpolator_behaviour },
     [STANDARD_Script] = { .behaviour = &script_behaviour },
     [STANDARD_Sound] = { .missing = NOT_YET "nothing is heard", .missing_in = MISSING_SOUND },
     [STANDARD_Sphere] = { .mesh = mesh_build_sphere },
-    [STANDARD_SphereSensor] = SENSOR,
+    [STANDARD_SphereSensor] = POINTER_SENSOR,
     [STANDARD_Text] = { .missing = NOT_YET "it is not drawn", .missing_in = MISSING_DRAW },
     [STANDARD_TimeSensor] = { .behaviour = &time_sensor_behaviour },
-    [STANDARD_TouchSensor] = SENSOR,
+    [STANDARD_TouchSensor] = POINTER_SENSOR,
     [STANDARD_Transform] = { .behaviour = &grouping_behaviour },
     [STANDARD_Viewpoint] = { .behaviour = &viewpoint_behaviour },
-    [STANDARD_VisibilitySensor] = SENSOR,
 };
 
 const NodeTraits *node_traits(int standard)

@@ -54,7 +54,46 @@ typedef struct {
     bool *on_path;      /* by node id: a node inside itself (addChildren
                            of an ancestor, 4.4.2.1 undefined) is skipped */
     size_t node_count;
+    size_t sensor_first, sensor_count; /* the lowest enabled sensors */
+    size_t collision;                  /* the innermost Collision + 1 */
+    bool collidable;
 } Walk;
+
+static bool is_pointer_sensor(const Node *c)
+{
+    int t = c->type->standard;
+    return t == STANDARD_TouchSensor || t == STANDARD_PlaneSensor || t == STANDARD_SphereSensor ||
+           t == STANDARD_CylinderSensor;
+}
+
+static bool add_sensor(SensorItem **list, size_t *count, size_t *cap, const Node *n, const Mat4 *m)
+{
+    if (!GROW(*list, *cap, *count + 1, 16))
+        return false;
+    (*list)[(*count)++] = (SensorItem){ n, *m };
+    return true;
+}
+
+/* 4.6.7.3: a group's enabled pointing-device sensors (and an Anchor
+ * itself) take over from those above for the geometry under it. */
+static void group_sensors(Walk *w, const Node *group, const Value *children, const Mat4 *m)
+{
+    Frame *f = w->f;
+    size_t first = f->nsensors;
+    if (group && is_type(group, STANDARD_Anchor) && !add_sensor(&f->sensors, &f->nsensors, &f->sensors_cap, group, m))
+        w->ok = false;
+    Node *const *kids = children->u.mf.data;
+    for (size_t k = 0; k < children->u.mf.count && w->ok; k++) {
+        const Node *c = node_standing_for(kids[k]);
+        if (c && is_pointer_sensor(c) && node_known(c, WF_enabled)->u.b &&
+            !add_sensor(&f->sensors, &f->nsensors, &f->sensors_cap, c, m))
+            w->ok = false;
+    }
+    if (f->nsensors > first) {
+        w->sensor_first = first;
+        w->sensor_count = f->nsensors - first;
+    }
+}
 
 /* Pass 1 finds the bound node (or, with no World, the first) and the
  * transform it stands under. */
@@ -70,12 +109,18 @@ static void bind_node(Walk *w, const Node *n, const Mat4 *m, const Node *want, c
 
 static void walk_node(Walk *w, const Node *n, const Mat4 *m);
 
-static void walk_children(Walk *w, const Value *children, const Mat4 *m)
+/* group: the grouping node whose children these are (NULL for the file's
+ * top level, which counts as a group for its sensors too); sensing: they
+ * are a group's children, not a Switch's choices or LOD's levels. */
+static void walk_children(Walk *w, const Node *group, bool sensing, const Value *children, const Mat4 *m)
 {
     if (!children || children->type != VT_MFNode)
         return;
     Node *const *kids = children->u.mf.data;
     size_t saved = w->depth;
+    size_t saved_first = w->sensor_first, saved_count = w->sensor_count;
+    if (sensing && w->viewer_known)
+        group_sensors(w, group, children, m);
     /* 4.6.6: the group's DirectionalLights light all of its subtree */
     for (size_t k = 0; k < children->u.mf.count && w->viewer_known; k++) {
         const Node *c = node_standing_for(kids[k]);
@@ -93,6 +138,8 @@ static void walk_children(Walk *w, const Value *children, const Mat4 *m)
     for (size_t k = 0; k < children->u.mf.count; k++)
         walk_node(w, kids[k], m);
     w->depth = saved;
+    w->sensor_first = saved_first;
+    w->sensor_count = saved_count;
 }
 
 static void walk_shape(Walk *w, const Node *n, const Mat4 *m)
@@ -119,6 +166,74 @@ static void walk_shape(Walk *w, const Node *n, const Mat4 *m)
     if (w->depth)
         memcpy(f->scope_ids + f->nscope, w->stack, w->depth * sizeof *w->stack);
     f->nscope += w->depth;
+    d->sensor_first = w->sensor_first;
+    d->sensor_count = w->sensor_count;
+    d->collision = w->collision;
+    d->collidable = w->collidable;
+}
+
+/* 6.8: a Collision's proxy is collided with in place of its children,
+ * and never drawn. */
+static void walk_proxy(Walk *w, const Node *raw, const Mat4 *parent, size_t collision)
+{
+    const Node *n = node_standing_for(raw);
+    if (!n || !w->ok || w->nesting > 1000 || (n->id < w->node_count && w->on_path[n->id]))
+        return; /* a node inside itself: skipped, as in walk_node */
+    if (n->id < w->node_count)
+        w->on_path[n->id] = true;
+    w->nesting++;
+    Mat4 m = *parent;
+    if (is_type(n, STANDARD_Transform))
+        transform_matrix(n, &m);
+    if (is_type(n, STANDARD_Shape)) {
+        const Value *g = node_known(n, WF_geometry);
+        const Node *geometry = g->u.node ? node_standing_for(g->u.node) : NULL;
+        Frame *f = w->f;
+        if (geometry) {
+            if (!GROW(f->proxies, f->proxies_cap, f->nproxies + 1, 16))
+                w->ok = false;
+            else
+                f->proxies[f->nproxies++] = (ProxyItem){ geometry, collision, m };
+        }
+    } else {
+        const Value *kids = node_known(n, WF_children);
+        if (!kids && is_type(n, STANDARD_Switch)) {
+            const Value *choice = node_known(n, WF_choice);
+            int32_t which = node_known(n, WF_whichChoice)->u.i;
+            if (which >= 0 && (size_t)which < choice->u.mf.count)
+                walk_proxy(w, ((Node *const *)choice->u.mf.data)[which], &m, collision);
+        }
+        if (!kids && is_type(n, STANDARD_LOD) && node_known(n, WF_level)->u.mf.count)
+            walk_proxy(w, ((Node *const *)node_known(n, WF_level)->u.mf.data)[0], &m, collision);
+        for (size_t k = 0; kids && kids->type == VT_MFNode && k < kids->u.mf.count; k++)
+            walk_proxy(w, ((Node *const *)kids->u.mf.data)[k], &m, collision);
+    }
+    w->nesting--;
+    if (n->id < w->node_count)
+        w->on_path[n->id] = false;
+}
+
+static void walk_collision(Walk *w, const Node *n, const Mat4 *m)
+{
+    size_t saved = w->collision;
+    bool saved_ok = w->collidable;
+    Frame *f = w->f;
+    if (w->viewer_known) {
+        if (!GROW(f->collisions, f->collisions_cap, f->ncollisions + 1, 16)) {
+            w->ok = false;
+            return;
+        }
+        f->collisions[f->ncollisions++] = (CollisionItem){ n, saved };
+        w->collision = f->ncollisions;
+    }
+    const Value *proxy = &n->values[F_Collision_proxy];
+    if (w->viewer_known && w->collidable && n->values[F_Collision_collide].u.b && proxy->u.node)
+        walk_proxy(w, proxy->u.node, m, w->collision);
+    /* collide FALSE, or a proxy: the children are not collided with */
+    w->collidable = w->collidable && n->values[F_Collision_collide].u.b && !proxy->u.node;
+    walk_children(w, n, true, node_known(n, WF_children), m);
+    w->collision = saved;
+    w->collidable = saved_ok;
 }
 
 /* 6.26: the level whose range interval holds the viewer's distance. */
@@ -214,18 +329,23 @@ static void walk_node(Walk *w, const Node *raw, const Mat4 *parent)
     Frame *f = w->f;
     if (is_type(n, STANDARD_Transform)) {
         transform_matrix(n, &m);
-        walk_children(w, node_known(n, WF_children), &m);
-    } else if (is_type(n, STANDARD_Group) || is_type(n, STANDARD_Anchor) || is_type(n, STANDARD_Collision)) {
-        walk_children(w, node_known(n, WF_children), &m);
+        walk_children(w, n, true, node_known(n, WF_children), &m);
+    } else if (is_type(n, STANDARD_Group) || is_type(n, STANDARD_Anchor)) {
+        walk_children(w, n, true, node_known(n, WF_children), &m);
+    } else if (is_type(n, STANDARD_Collision)) {
+        walk_collision(w, n, &m);
     } else if (is_type(n, STANDARD_Billboard)) {
         if (w->viewer_known)
             billboard_matrix(w, n, &m);
-        walk_children(w, node_known(n, WF_children), &m);
+        walk_children(w, n, true, node_known(n, WF_children), &m);
+    } else if (is_type(n, STANDARD_ProximitySensor) || is_type(n, STANDARD_VisibilitySensor)) {
+        if (w->viewer_known && !add_sensor(&f->env, &f->nenv, &f->env_cap, n, &m))
+            w->ok = false;
     } else if (is_type(n, STANDARD_Switch)) {
         const Value *choice = node_known(n, WF_choice);
         int32_t which = node_known(n, WF_whichChoice)->u.i;
         if (!w->viewer_known)
-            walk_children(w, choice, &m); /* a bound node may be in any */
+            walk_children(w, NULL, false, choice, &m); /* a bound node may be in any */
         else if (which >= 0 && (size_t)which < choice->u.mf.count)
             walk_node(w, ((Node *const *)choice->u.mf.data)[which], &m);
     } else if (is_type(n, STANDARD_LOD)) {
@@ -235,7 +355,7 @@ static void walk_node(Walk *w, const Node *raw, const Mat4 *parent)
                 walk_node(w, level, &m);
         } else {
             /* bindables may sit in any level: look in all of them */
-            walk_children(w, node_known(n, WF_level), &m);
+            walk_children(w, NULL, false, node_known(n, WF_level), &m);
         }
     } else if (is_type(n, STANDARD_Shape)) {
         walk_shape(w, n, &m);
@@ -260,25 +380,41 @@ static void walk_node(Walk *w, const Node *raw, const Mat4 *parent)
         w->on_path[n->id] = false;
 }
 
-/* The viewer: the Viewpoint's position and orientation in its coordinate
- * system (6.53), or the default view from (0, 0, 10) down -Z. */
-static void place_viewer(Frame *f)
+void viewpoint_pose(const Node *vp, const Mat4 *model, Mat4 *cam)
 {
-    Mat4 cam;
-    mat4_identity(&cam);
-    if (f->viewpoint) {
-        const float *p = f->viewpoint->values[F_Viewpoint_position].u.v;
-        const float *o = f->viewpoint->values[F_Viewpoint_orientation].u.v;
-        cam = f->viewpoint_model;
-        mat4_translate(&cam, p[0], p[1], p[2]);
-        mat4_rotate(&cam, o[0], o[1], o[2], o[3]);
+    mat4_identity(cam);
+    if (vp) {
+        const float *p = vp->values[F_Viewpoint_position].u.v;
+        const float *o = vp->values[F_Viewpoint_orientation].u.v;
+        *cam = *model;
+        mat4_translate(cam, p[0], p[1], p[2]);
+        mat4_rotate(cam, o[0], o[1], o[2], o[3]);
     } else {
-        mat4_translate(&cam, 0, 0, 10);
+        mat4_translate(cam, 0, 0, 10);
+    }
+}
+
+/* The viewer: the Viewpoint's pose, or the user's, moved as the
+ * Viewpoint moved since (exactly the user's while it has not). */
+static void place_viewer(Frame *f, const Bound *bound)
+{
+    viewpoint_pose(f->viewpoint, &f->viewpoint_model, &f->camera);
+    Mat4 inv;
+    if (bound && bound->camera) {
+        if (memcmp(&f->camera, bound->camera_from, sizeof f->camera) == 0) {
+            f->camera = *bound->camera;
+        } else if (mat4_invert(bound->camera_from, &inv)) {
+            mat4_mul(&f->camera, &inv, &f->camera);
+            mat4_mul(&f->camera, bound->camera, &f->camera);
+        }
     }
     double origin[3] = { 0, 0, 0 };
-    mat4_point(&cam, origin, f->eye);
-    if (!mat4_invert(&cam, &f->view))
+    mat4_point(&f->camera, origin, f->eye);
+    if (!mat4_invert(&f->camera, &f->view))
         mat4_identity(&f->view);
+    f->headlight = f->navigation ? f->navigation->values[F_NavigationInfo_headlight].u.b : true;
+    if (bound && bound->headlight_flipped)
+        f->headlight = !f->headlight;
 }
 
 /* The file's top level is one group: its DirectionalLights light every
@@ -298,7 +434,10 @@ static void walk_all(Walk *w, const Scene *s)
         if (s->statements.items[k].kind == ST_NODE)
             roots[top.u.mf.count++] = s->statements.items[k].u.node;
     top.u.mf.data = roots;
-    walk_children(w, &top, &id);
+    w->sensor_count = 0;
+    w->collision = 0;
+    w->collidable = true;
+    walk_children(w, NULL, true, &top, &id);
     free(roots);
 }
 
@@ -326,7 +465,7 @@ bool frame_collect(const Scene *s, const Bound *bound, Frame *frame)
         if (!frame->fog)
             frame->fog = bound->fog;
     }
-    place_viewer(frame);
+    place_viewer(frame, bound);
     w.viewer_known = true;
     walk_all(&w, s); /* pass 2: what is drawn, and lights */
     free(w.stack);
@@ -339,5 +478,9 @@ void frame_free(Frame *frame)
     free(frame->items);
     free(frame->lights);
     free(frame->scope_ids);
+    free(frame->sensors);
+    free(frame->env);
+    free(frame->proxies);
+    free(frame->collisions);
     memset(frame, 0, sizeof *frame);
 }

@@ -26,7 +26,36 @@ typedef struct {
     Mat4 model;
     size_t scope_first, scope_count;  /* directional lights in scope:
                                          scope_ids[first .. first+count) */
+    /* 4.6.7.3: the lowest enabled pointing-device sensors above it, all
+     * tied for lowest: sensors[first .. first+count) */
+    size_t sensor_first, sensor_count;
+    size_t collision;       /* the innermost Collision group above it:
+                               collisions[collision - 1]; 0: none */
+    bool collidable;        /* no Collision above it has collide FALSE,
+                               and none has a proxy (6.8) */
 } DrawItem;
+
+/* A sensor where it stands: the node, and its coordinate system (for a
+ * pointing-device sensor its parent group's, for an Anchor its own). A
+ * DEF/USE'd sensor has one for each place. */
+typedef struct {
+    const Node *node;
+    Mat4 model;
+} SensorItem;
+
+/* Geometry that is only collided with: a Collision's proxy (6.8). */
+typedef struct {
+    const Node *geometry;
+    size_t collision;       /* as DrawItem's */
+    Mat4 model;
+} ProxyItem;
+
+/* A Collision group where it stands, and the one around it (6.8: both
+ * send collideTime): collisions[parent - 1]; 0: none. */
+typedef struct {
+    const Node *node;
+    size_t parent;
+} CollisionItem;
 
 typedef struct {
     DrawItem *items;
@@ -35,20 +64,43 @@ typedef struct {
     size_t nlights, lights_cap;
     size_t *scope_ids;   /* indices into lights */
     size_t nscope, scope_cap;
+    SensorItem *sensors;  /* the pointing-device sensors of the items */
+    size_t nsensors, sensors_cap;
+    SensorItem *env;      /* ProximitySensors and VisibilitySensors on the
+                             drawn paths, in scene order */
+    size_t nenv, env_cap;
+    ProxyItem *proxies;
+    size_t nproxies, proxies_cap;
+    CollisionItem *collisions;
+    size_t ncollisions, collisions_cap;
     const Node *viewpoint, *navigation, *background, *fog;
     Mat4 viewpoint_model, background_model, fog_model;
     const char *base_url; /* the world's file, for relative texture URLs */
     double eye[3];       /* world position of the viewer */
     Mat4 view;           /* world -> eye */
+    Mat4 camera;         /* eye -> world (the inverse of view) */
+    bool headlight;      /* NavigationInfo.headlight, or the user's choice */
 } Frame;
 
 /* The bound nodes (4.6.10): from the World's stacks (NULL where a stack
  * is empty: the type's defaults apply). */
-typedef struct { const Node *viewpoint, *navigation, *background, *fog; } Bound;
+typedef struct {
+    const Node *viewpoint, *navigation, *background, *fog;
+    /* The user's pose (6.53: the offset from the bound Viewpoint), eye ->
+     * world, as it was when the Viewpoint's own pose was camera_from: it
+     * moves with the Viewpoint (interaction.h). NULL: the Viewpoint's. */
+    const Mat4 *camera, *camera_from;
+    bool headlight_flipped; /* the user turned NavigationInfo's headlight
+                               the other way (the player's key H) */
+} Bound;
 
 /* Fills frame. bound NULL takes the first node of each kind in the file,
  * for callers without a World. Returns false when out of memory. */
 bool frame_collect(const Scene *s, const Bound *bound, Frame *frame);
+/* The Viewpoint's own pose in the world, eye -> world (6.53: position and
+ * orientation in the coordinate system model); vp NULL: from (0, 0, 10)
+ * down -Z. */
+void viewpoint_pose(const Node *vp, const Mat4 *model, Mat4 *camera);
 void frame_free(Frame *frame);
 
 /* The node that stands for n: the first body node of a PROTO instance,

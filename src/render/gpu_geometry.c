@@ -99,20 +99,6 @@ static bool index_rebuild(GpuGeometry *g)
     return true;
 }
 
-/* What a mesh depends on: the geometry and its coord/normal/color/texCoord
- * nodes (their change counters add up to a signature). */
-static uint32_t geometry_signature(const Node *n)
-{
-    uint32_t s = n->changes * 2654435761u;
-    static const WellKnownField parts[] = { WF_coord, WF_normal, WF_color, WF_texCoord };
-    for (int k = 0; k < 4; k++) {
-        const Node *p = node_in_field(n, parts[k]);
-        if (p)
-            s += (p->changes + 1u) * (uint32_t)(k + 3) * 40503u + (uint32_t)p->id;
-    }
-    return s;
-}
-
 void gpu_geometry_begin_frame(GpuGeometry *g)
 {
     for (size_t k = 0; k < g->nmeshes; k++)
@@ -205,7 +191,7 @@ static void upload(GpuMesh *slot, const Mesh *m)
 size_t gpu_mesh_for(GpuGeometry *g, const Node *n, DiagList *diags, const char *file)
 {
     uint64_t key = node_key(n);
-    uint32_t sig = geometry_signature(n);
+    uint32_t sig = mesh_signature(n);
     size_t slot = NO_INDEX;
     if (g->index_cap) {
         size_t p = index_pos(g, key);

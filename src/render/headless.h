@@ -1,8 +1,11 @@
-/* The headless library (vrml_headless): the OSMesa context (context.h),
- * snapshots (snapshot.h) and image files through OpenImageIO (image_io.h),
- * beside the GL drawing library (vrml_gl), which links none of them and
- * does no file work. A Headless is what draws: the renderer and the image
- * step before each draw (texture_images.h). */
+/* What draws a world's frames, with any GL context: the renderer and the
+ * image step before each draw (texture_images.h), which reads image files
+ * through OpenImageIO (image_io.h). It lives in vrml_snapshot, with the
+ * snapshots (snapshot.h), beside the GL drawing library (vrml_gl), which
+ * links no image library and does no file work. vrml_snapshot links no
+ * context either: vrml_headless adds the OSMesa one (context.h) for snap
+ * and the tests; the player (vrml-play) adds a GLFW window (window.h)
+ * and never links OSMesa (DESIGN 7). */
 #ifndef VRML_HEADLESS_H
 #define VRML_HEADLESS_H
 

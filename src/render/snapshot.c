@@ -1,8 +1,7 @@
 /* Snapshot files: PNG plus one JSON line. */
 #include "snapshot.h"
 
-#include "../events/bindable.h"
-#include "context.h"
+#include "../nodes/interaction.h"
 #include "gl.h"
 #include "image_io.h"
 #include "camera.h"
@@ -168,24 +167,44 @@ static void to_rgb(const unsigned char *rgba, int w, int h, int ss, unsigned cha
             }
 }
 
-bool snapshot_take(Headless *h, OffscreenContext *ctx, const SnapshotSink *sink, int index,
+bool snapshot_draw(Headless *h, SnapshotPixels pixels, void *user, const SnapshotSink *sink, int index,
                    double t, World *w, const Scene *s, int width, int height, int ss,
                    unsigned char *rgb, DiagList *diags)
 {
     Frame f;
-    Bound bound = { world_bound(w, BIND_VIEWPOINT), world_bound(w, BIND_NAVIGATION),
-                    world_bound(w, BIND_BACKGROUND), world_bound(w, BIND_FOG) };
-    if (!frame_collect(s, &bound, &f)) {
-        frame_free(&f);
+    if (!interaction_frame(w, &f)) { /* what the viewer sees (the World's bound nodes) */
         diag_add(diags, DIAG_ERROR, s->url, 0, 0, "out of memory");
         return false;
     }
     bool ok = headless_draw(h, &f, width * ss, height * ss, diags);
     if (ok) {
         glFinish();
-        to_rgb(offscreen_pixels(ctx), width, height, ss, rgb);
-        ok = snapshot_write(sink, index, t, rgb, width, height, w, s, &f, camera_headlight_on(&f), diags);
+        const unsigned char *rgba = pixels(user, width * ss, height * ss);
+        if (!rgba) {
+            diag_add(diags, DIAG_ERROR, s->url, 0, 0, "out of memory reading the frame's pixels");
+            ok = false;
+        } else {
+            to_rgb(rgba, width, height, ss, rgb);
+            ok = snapshot_write(sink, index, t, rgb, width, height, w, s, &f, camera_headlight_on(&f), diags);
+        }
     }
     frame_free(&f);
     return ok;
+}
+
+const unsigned char *snapshot_read_framebuffer(void *user, int width, int height)
+{
+    SnapshotBuffer *b = user;
+    size_t need = (size_t)width * (size_t)height * 4;
+    if (need > b->size) {
+        unsigned char *p = realloc(b->rgba, need);
+        if (!p)
+            return NULL;
+        b->rgba = p;
+        b->size = need;
+    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, b->rgba);
+    return b->rgba;
 }

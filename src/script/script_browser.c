@@ -8,7 +8,7 @@
 #include "../core/parser.h"
 #include "../core/resource.h"
 #include "../core/writer.h"
-#include "../events/bindable.h"
+#include "../events/world_load.h"
 #include "../nodes/catalog.h"
 
 #include <stdlib.h>
@@ -194,79 +194,35 @@ static bool routes(ScriptNode *sn, bool add, Value *args, char *why, size_t whyn
     return true;
 }
 
-/* The first node of each bindable kind under n, depth first in field
- * order (file order for a parsed world), into first[]. */
-static void find_bindables(Node *n, Node **first, bool *seen, size_t count)
+/* 4.12.10.5: the world's top-level nodes become these; the old ones
+ * leave (their Scripts shut down) once the cascade is over; 4.6.10 rule
+ * 4 for the new world: its first Background, Fog, NavigationInfo and
+ * Viewpoint get set_bind TRUE from the Script, when the call returns. */
+static bool replace_world(ScriptNode *sn, const Value *nodes, char *why, size_t whyn)
 {
-    if (!n || n->id >= count || seen[n->id])
-        return;
-    seen[n->id] = true;
-    BindKind kind = bind_kind_of(n);
-    if (kind != BIND_KINDS && !first[kind])
-        first[kind] = n;
-    for (int f = 0; f < n->type->field_count; f++) {
-        const Value *v = &n->values[f];
-        if (v->type == VT_SFNode)
-            find_bindables(v->u.node, first, seen, count);
-        for (size_t k = 0; v->type == VT_MFNode && k < v->u.mf.count; k++)
-            find_bindables(((Node **)v->u.mf.data)[k], first, seen, count);
-    }
-}
-
-/* 4.6.10 rule 4 for the world that replaces this one: its first
- * Background, Fog, NavigationInfo and Viewpoint are bound (set_bind TRUE
- * from the Script, when the call returns). */
-static void bind_first(ScriptNode *sn, const Value *nodes)
-{
-    Scene *s = world_scene(world_of(sn));
-    bool *seen = calloc(s->node_count + 1, sizeof *seen);
-    if (!seen)
-        return;
     Node *first[BIND_KINDS] = { NULL };
-    for (size_t k = 0; k < nodes->u.mf.count; k++)
-        find_bindables(((Node **)nodes->u.mf.data)[k], first, seen, s->node_count);
-    free(seen);
+    if (!world_replace_roots(world_of(sn), nodes, first)) {
+        snprintf(why, whyn, "out of memory");
+        return false;
+    }
     for (int k = 0; k < BIND_KINDS; k++) {
         int field = first[k] ? node_type_field(first[k]->type, "set_bind") : -1;
         Value on = { .type = VT_SFBool, .u.b = true };
         if (field >= 0)
             add_write(sn, first[k], field, &on);
     }
+    return true;
 }
 
-/* 4.12.10.5: the world's top-level nodes become these; the old ones
- * leave (their Scripts shut down) once the cascade is over. */
-static bool replace_world(ScriptNode *sn, const Value *nodes, char *why, size_t whyn)
+typedef struct {
+    ScriptNode *sn;
+    const char *what;
+} LoadWarn;
+
+static void load_warning(void *user, const char *url, const char *why)
 {
-    World *w = world_of(sn);
-    Scene *s = world_scene(w);
-    Node **old = malloc((s->statements.count + 1) * sizeof *old);
-    StatementList kept = { 0 };
-    size_t nold = 0;
-    bool ok = old != NULL;
-    for (size_t k = 0; ok && k < s->statements.count; k++) {
-        Statement *st = &s->statements.items[k];
-        if (st->kind == ST_NODE)
-            old[nold++] = st->u.node;
-        else
-            ok = statements_append(&kept, st->kind, st->u.node);
-    }
-    Node *const *ns = nodes->u.mf.data;
-    for (size_t k = 0; ok && k < nodes->u.mf.count; k++)
-        if (ns[k])
-            ok = statements_append(&kept, ST_NODE, ns[k]);
-    if (!ok) {
-        free(old);
-        free(kept.items);
-        snprintf(why, whyn, "out of memory");
-        return false;
-    }
-    free(s->statements.items);
-    s->statements = kept;
-    world_release(w, old, nold);
-    free(old);
-    bind_first(sn, nodes);
-    return true;
+    LoadWarn *lw = user;
+    script_warning(lw->sn->host, lw->sn, "%s: '%s': %s", lw->what, url, why);
 }
 
 /* The first of urls that reads as a world (4.5.2), its nodes joining
@@ -274,41 +230,8 @@ static bool replace_world(ScriptNode *sn, const Value *nodes, char *why, size_t 
  * warning for each, from `what`), -1 when out of memory. */
 static int load_world(ScriptNode *sn, const char *what, const Value *urls, Value *roots, char **url)
 {
-    char *const *u = urls->u.mf.data;
-    for (size_t k = 0; k < urls->u.mf.count; k++) {
-        Resource r;
-        char fail[600] = "";
-        if (!loader_load(sn->host->opt.loader, sn->base_url, u[k], &r, fail, sizeof fail)) {
-            script_warning(sn->host, sn, "%s: '%s': %s", what, u[k], fail);
-            continue;
-        }
-        /* the whole file, header and all, as the world it is */
-        char *found = str_dup(r.url);
-        resource_free(&r);
-        ParseOptions po = { .loader = sn->host->opt.loader };
-        DiagList d;
-        diag_init(&d);
-        Scene *scene = world_scene(world_of(sn));
-        Scene *from = found ? vrml_parse(scene->registry, found, &po, &d) : NULL;
-        if (from && url)
-            *url = found;
-        else
-            free(found);
-        if (!from && d.count && d.items[0].line > 1)
-            snprintf(fail, sizeof fail, "line %d: %s", d.items[0].line, d.items[0].message);
-        else if (!from && d.count) /* it could not be read */
-            snprintf(fail, sizeof fail, "%s", d.items[0].message);
-        diag_free(&d);
-        if (!from) {
-            script_warning(sn->host, sn, "%s: '%s': %s", what, u[k], fail);
-            continue;
-        }
-        if (!scene_absorb(scene, from, roots))
-            return -1;
-        world_adopt(world_of(sn));
-        return 1;
-    }
-    return 0;
+    LoadWarn lw = { sn, what };
+    return world_load_urls(world_of(sn), sn->host->opt.loader, sn->base_url, urls, roots, url, load_warning, &lw);
 }
 
 /* 4.12.10.9: the nodes go to the named MFNode eventIn when the call

@@ -6,7 +6,11 @@
  *      equal, a long jump), so TimeSensors fire and the cascade delivers
  *      through interpolators, grouping and bindable nodes and PROTO
  *      interfaces;
- *   2. every geometry node is meshed, before and after the ticks.
+ *   2. the user's input arrives on the way (issue 10): the pointer over a
+ *      grid of the image, pressed, dragged and released, a key, a view
+ *      jump and a move, so picking, the pointing-device and environment
+ *      sensors, Collision and navigation run on whatever the world is;
+ *   3. every geometry node is meshed, before and after the ticks.
  * Bad values must never crash, hang, leak or grow memory without bound;
  * the harness has no expected output.
  *
@@ -16,6 +20,7 @@
 #include "../../src/core/parser.h"
 #include "../../src/events/world.h"
 #include "../../src/nodes/catalog.h"
+#include "../../src/nodes/interaction.h"
 #include "../../src/nodes/mesh.h"
 #include "fuzz_registry.h"
 
@@ -51,6 +56,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     SimClock clock;
     sim_clock_init(&clock, 0);
     World *w = world_new(s, &clock.base);
+    if (w && interaction_attach(w, 64, 48)) {
+        static const Input inputs[] = {
+            { INPUT_POINTER, { 32, 24 }, "" }, { INPUT_PRESS, { 0 }, "" },    { INPUT_POINTER, { 40, 20 }, "" },
+            { INPUT_RELEASE, { 0 }, "" },      { INPUT_POINTER, { 5, 40 }, "" }, { INPUT_PRESS, { 0 }, "" },
+            { INPUT_POINTER, { 60, 5 }, "" },  { INPUT_KEY, { 0 }, "Up" },    { INPUT_RELEASE, { 0 }, "" },
+            { INPUT_KEY, { 0 }, "PageDown" },  { INPUT_VIEW, { 0, 1.6, 5, 0, 1, 0, 0.5 }, "" },
+            { INPUT_MOVE, { 0, 1.6, -20 }, "" }, { INPUT_KEY, { 0 }, "Left" }, { INPUT_KEY, { 0 }, "Home" },
+        };
+        for (size_t k = 0; k < sizeof inputs / sizeof inputs[0]; k++)
+            interaction_send(w, &inputs[k], 0.25 + 0.25 * (double)(k / 2));
+    }
     if (w) {
         static const double times[] = { 0, 0.25, 0.25, 0.5, 1, 1.75, 3, 10, 1000 };
         for (size_t k = 0; k < sizeof times / sizeof times[0]; k++) {
