@@ -128,3 +128,7 @@ void world_skip_first_bind(World *w, BindKind kind)
     if (kind < BIND_KINDS)
         w->skip_first_bind[kind] = true;
 }
+
+void world_request_jump(World *w, const Node *viewpoint) { w->jump_to = viewpoint; }
+const Node *world_jump_requested(const World *w) { return w->jump_to; }
+void world_clear_jump(World *w) { w->jump_to = NULL; }

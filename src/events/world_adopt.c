@@ -323,6 +323,8 @@ void world_release(World *w, Node *const *nodes, size_t n)
     for (int k = 0; k < w->next; k++)
         if (w->ext[k].ops->released)
             w->ext[k].ops->released(w, w->ext[k].data, gone, w->scene->node_count);
+    if (w->jump_to && gone[w->jump_to->id])
+        w->jump_to = NULL;
     release_now(w, gone);
     free(gone);
     if (w->nreleasing && !w->busy)

@@ -66,6 +66,7 @@ typedef struct {
 struct World {
     BindStack bind[4];       /* by BindKind (bindable.h) */
     bool skip_first_bind[4]; /* world_skip_first_bind */
+    const Node *jump_to;     /* world_request_jump */
     Scene *scene;
     const Clock *clock;
     NodeRt *rt;              /* by node id */

@@ -49,10 +49,9 @@ static bool follow_binding(Interaction *ia);
 
 static void ia_tick(World *w, void *data, double now)
 {
-    (void)w;
     Interaction *ia = data;
-    follow_binding(ia); /* the user's choice binds in this tick or not at all */
-    ia->jump_to = NULL;
+    follow_binding(ia); /* a jump asked for binds in this tick or not at all */
+    world_clear_jump(w);
     env_sensors_tick(ia, now);
 }
 
@@ -68,8 +67,6 @@ static void ia_released(World *w, void *data, const bool *gone, size_t count)
         ia->vp_seen = NULL;
         ia->replaced = true;
     }
-    if (ia->jump_to && ia->jump_to->id < count && gone[ia->jump_to->id])
-        ia->jump_to = NULL;
     /* the frame names nodes that go */
     pick_scene_free(&ia->scene);
     frame_free(&ia->frame);
@@ -161,9 +158,9 @@ static bool follow_binding(Interaction *ia)
     if (vp == ia->vp_seen && bt == ia->vp_bind_time)
         return true;
     bool first = !ia->vp_seen && !ia->view_version;
-    bool jump = !vp || vp->values[F_Viewpoint_jump].u.b || vp == ia->jump_to || ia->replaced;
+    bool jump = !vp || vp->values[F_Viewpoint_jump].u.b || vp == world_jump_requested(ia->w) || ia->replaced;
     const Node *was = ia->vp_seen;
-    ia->jump_to = NULL;
+    world_clear_jump(ia->w);
     ia->replaced = false;
     ia->vp_seen = vp;
     ia->vp_bind_time = bt;
@@ -457,7 +454,7 @@ static void next_viewpoint(Interaction *ia, int dir)
         size_t next = at == SIZE_MAX ? (dir > 0 ? 0 : n - 1) : (at + n + (size_t)(dir > 0 ? 1 : n - 1)) % n;
         Value on = { .type = VT_SFBool, .u.b = true };
         world_send(ia->w, list[next], F_Viewpoint_set_bind, &on, world_now(ia->w));
-        ia->jump_to = list[next];
+        world_request_jump(ia->w, list[next]);
     }
     free(list);
 }

@@ -49,8 +49,6 @@ typedef struct {
     const Node *vp_seen;     /* the Viewpoint it belongs to */
     double vp_bind_time;     /* its bindTime then: a new bind jumps */
     Mat4 last_camera;
-    const Node *jump_to;     /* bound by the user (an Anchor's #Name, a
-                                key): it jumps whatever its jump (6.53) */
     bool replaced;           /* the world was: the next bind jumps */
     bool headlight_flipped;
     uint32_t view_version;   /* changes with every change of the pose */

@@ -13,6 +13,7 @@
 #include "interaction_internal.h"
 #include "../core/alloc.h"
 
+#include "../events/bindable.h"
 #include "anchor.h"
 #include "behaviours.h"
 #include "catalog.h"
@@ -544,7 +545,7 @@ void pointer_released(Interaction *ia)
     update_over(ia, &p);
     pointing_free(&p);
     if (follow)
-        ia->jump_to = anchor_follow(w, (Node *)follow);
+        world_request_jump(w, anchor_follow(w, (Node *)follow));
 }
 
 void pointer_forget(Interaction *ia, const bool *gone, size_t count)

@@ -271,6 +271,7 @@ static bool load_url(ScriptNode *sn, Value *args, char *why, size_t whyn)
         if (vp && vp->type->standard == STANDARD_Viewpoint) {
             Value t = { .type = VT_SFBool, .u.b = true };
             add_write(sn, vp, F_Viewpoint_set_bind, &t);
+            world_request_jump(w, vp); /* 6.53: as if its jump were TRUE */
             return true;
         }
     }
