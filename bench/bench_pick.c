@@ -26,6 +26,7 @@
 #include "../src/nodes/mesh.h"
 #include "../src/nodes/mesh_bvh.h"
 #include "bench_clock.h"
+#include "bench_mesh.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -40,20 +41,8 @@ static char *big_mesh_world(size_t *len)
 {
     char *buf;
     FILE *f = open_memstream(&buf, len);
-    fputs("#VRML V2.0 utf8\nShape { appearance Appearance { material Material { } }\n"
-          "geometry IndexedFaceSet { creaseAngle 1 coord Coordinate { point [\n", f);
-    const int nx = 1000, ny = 500; /* 1000 x 500 quads = 1,000,000 triangles */
-    for (int j = 0; j <= ny; j++)
-        for (int i = 0; i <= nx; i++)
-            fprintf(f, "%.4f %.4f %.4f,\n", i * 16.0 / nx - 8.0, j * 8.0 / ny - 4.0,
-                    0.3 * ((i * 7 + j * 3) % 11) / 11.0);
-    fputs("] } coordIndex [\n", f);
-    for (int j = 0; j < ny; j++)
-        for (int i = 0; i < nx; i++) {
-            int a = j * (nx + 1) + i, b = a + 1, c = a + nx + 2, d = a + nx + 1;
-            fprintf(f, "%d %d %d -1 %d %d %d -1\n", a, b, c, a, c, d);
-        }
-    fputs("] } }\n", f);
+    fputs("#VRML V2.0 utf8\n", f);
+    bench_write_big_mesh(f, "Appearance { material Material { } }");
     fclose(f);
     return buf;
 }

@@ -18,6 +18,7 @@
 #include "../src/events/world.h"
 #include "../src/nodes/catalog.h"
 #include "bench_clock.h"
+#include "bench_mesh.h"
 #include "../src/render/context.h"
 #include "../src/render/gl.h"
 #include "../src/render/headless.h"
@@ -42,20 +43,7 @@ static char *big_mesh_world(size_t *len)
     for (int k = 0; k < 8; k++)
         fprintf(f, "PointLight { location %d %d 3 color %g %g %g intensity 0.4 }\n", (k % 4) * 4 - 6, (k / 4) * 6 - 3,
                 0.5 + 0.5 * (k & 1), 0.5 + 0.25 * (k & 2), 0.5 + 0.125 * (k & 4));
-    fputs("Shape { appearance Appearance { material Material { specularColor 1 1 1 shininess 0.3 } }\n"
-          "geometry IndexedFaceSet { creaseAngle 1 coord Coordinate { point [\n", f);
-    const int nx = 1000, ny = 500; /* 1000 x 500 quads = 1,000,000 triangles */
-    for (int j = 0; j <= ny; j++)
-        for (int i = 0; i <= nx; i++)
-            fprintf(f, "%.4f %.4f %.4f,\n", i * 16.0 / nx - 8.0, j * 8.0 / ny - 4.0,
-                    0.3 * ((i * 7 + j * 3) % 11) / 11.0);
-    fputs("] } coordIndex [\n", f);
-    for (int j = 0; j < ny; j++)
-        for (int i = 0; i < nx; i++) {
-            int a = j * (nx + 1) + i, b = a + 1, c = a + nx + 2, d = a + nx + 1;
-            fprintf(f, "%d %d %d -1 %d %d %d -1\n", a, b, c, a, c, d);
-        }
-    fputs("] } }\n", f);
+    bench_write_big_mesh(f, "Appearance { material Material { specularColor 1 1 1 shininess 0.3 } }");
     fclose(f);
     return buf;
 }
