@@ -109,10 +109,75 @@ static void test_fields_and_pixels_follow_the_interpolators(void **state)
     offscreen_free(ctx);
 }
 
+/* Draws the scene's frame; its pixels copied to out. */
+static void draw_to(Headless *h, OffscreenContext *ctx, const Scene *s, unsigned char *out, DiagList *d)
+{
+    Frame f;
+    assert_true(frame_collect(s, NULL, &f));
+    assert_true(headless_draw(h, &f, W, H, d));
+    glFinish();
+    memcpy(out, offscreen_pixels(ctx), (size_t)W * H * 4);
+    frame_free(&f);
+}
+
+/* Issue 15: a batch some of whose shapes moved has those shapes'
+ * vertices written again in place; the frame is the one a batch merged
+ * anew gives (a renderer_reset forgets every batch), byte for byte, and
+ * not the frame before the move. */
+static void test_a_batch_updated_in_place_draws_as_one_merged_anew(void **state)
+{
+    (void)state;
+    DiagList d;
+    diag_init(&d);
+    OffscreenContext *ctx = offscreen_new(W, H, &d);
+    assert_non_null(ctx);
+    Headless h;
+    assert_true(headless_init(&h, NULL, &d));
+    char text[8192];
+    size_t n = (size_t)snprintf(text, sizeof text, "#VRML V2.0 utf8\nViewpoint { position 0 0 12 }\n");
+    for (int k = 0; k < 12; k++)
+        n += (size_t)snprintf(text + n, sizeof text - n,
+                              "DEF B%d Transform { translation %d %d 0 children Shape {"
+                              " appearance Appearance { material Material { diffuseColor 0.%d 0.5 0.5 } }"
+                              " geometry Box { size 0.8 0.8 0.8 } } }\n",
+                              k, k % 4 * 2 - 3, k / 4 * 2 - 2, k % 10);
+    Parsed p;
+    parsed_text(&p, text);
+    assert_non_null(p.scene);
+    static unsigned char before[W * H * 4], moved[W * H * 4], anew[W * H * 4];
+    draw_to(&h, ctx, p.scene, before, &d);
+    /* two shapes of the batch move, one of them twice */
+    static const int which[] = { 2, 7, 7 };
+    for (int k = 0; k < 3; k++) {
+        Node *t = NULL;
+        for (size_t j = 0; j < p.scene->node_count && !t; j++) {
+            char name[8];
+            snprintf(name, sizeof name, "B%d", which[k]);
+            Node *c = p.scene->nodes[j];
+            if (c && c->name && strcmp(c->name, name) == 0)
+                t = c;
+        }
+        assert_non_null(t);
+        Value v = { .type = VT_SFVec3f, .u.v = { 0.5f * (float)k, 0.25f, 1.0f, 0 } };
+        assert_true(node_set_value(t, node_type_field(t->type, "translation"), &v));
+        draw_to(&h, ctx, p.scene, moved, &d);
+    }
+    renderer_reset(h.renderer);
+    draw_to(&h, ctx, p.scene, anew, &d);
+    assert_memory_not_equal(before, moved, sizeof moved);
+    assert_memory_equal(moved, anew, sizeof moved);
+    parsed_free(&p);
+    headless_free(&h);
+    assert_int_equal(d.count, 0);
+    diag_free(&d);
+    offscreen_free(ctx);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fields_and_pixels_follow_the_interpolators),
+        cmocka_unit_test(test_a_batch_updated_in_place_draws_as_one_merged_anew),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -37,7 +37,15 @@ typedef struct {
 
 /* A digest of everything the merged buffers depend on. */
 uint64_t batch_signature(const BatchPart *parts, size_t n);
+/* ... of one part, and of what the index list depends on: the parts'
+ * meshes in order (two batches of one layout differ only in their parts'
+ * vertices, which batch_write_part writes again in place). */
+uint64_t batch_part_signature(const BatchPart *part);
+uint64_t batch_layout(const BatchPart *parts, size_t n);
 bool batch_merge(const BatchPart *parts, size_t n, BatchData *out);
+/* The part's vertex_count vertices, BATCH_FLOATS each, as batch_merge
+ * writes them. */
+void batch_write_part(const BatchPart *part, float *out);
 void batch_data_free(BatchData *b);
 
 #endif

@@ -31,6 +31,7 @@ static void drop_batch(GpuBatch *b)
     drop_culled(&b->culled);
     free(b->positions);
     free(b->indices);
+    free(b->part_sigs);
 }
 
 void gpu_geometry_init(GpuGeometry *g) { memset(g, 0, sizeof *g); }
@@ -241,6 +242,71 @@ size_t gpu_mesh_for(GpuGeometry *g, const Node *n, DiagList *diags, const char *
     return slot;
 }
 
+/* Writes again the vertices of the parts that changed, in runs of
+ * neighbours, into the GPU buffer and the CPU positions (which culling
+ * reads: its index lists are made again). False when out of memory (the
+ * batch is as it was, and a new one is merged). */
+static bool batch_update(GpuBatch *b, const BatchPart *parts, size_t n)
+{
+    uint64_t *sigs = malloc(n * sizeof *sigs);
+    if (!sigs)
+        return false;
+    size_t vertices = 0;
+    for (size_t k = 0; k < n; k++)
+        vertices += parts[k].vertex_count;
+    if (!b->positions || vertices != b->vertex_count) {
+        free(sigs);
+        return false;
+    }
+    float *run = NULL;
+    size_t run_cap = 0;
+    bool ok = true;
+    glBindBuffer(GL_ARRAY_BUFFER, b->buffers[0]);
+    size_t base = 0;
+    for (size_t k = 0; k < n && ok;) {
+        sigs[k] = batch_part_signature(&parts[k]);
+        if (sigs[k] == b->part_sigs[k]) {
+            base += parts[k++].vertex_count;
+            continue;
+        }
+        /* a run of changed parts from k, one upload */
+        size_t end = k, count = 0;
+        while (end < n && (end == k || (sigs[end] = batch_part_signature(&parts[end])) != b->part_sigs[end]))
+            count += parts[end++].vertex_count;
+        size_t floats = count * BATCH_FLOATS;
+        if (floats > run_cap) {
+            float *grown = realloc(run, floats * sizeof *run);
+            if (!grown) {
+                ok = false;
+                break;
+            }
+            run = grown;
+            run_cap = floats;
+        }
+        size_t at = 0;
+        for (size_t j = k; j < end; j++) {
+            batch_write_part(&parts[j], run + at * BATCH_FLOATS);
+            at += parts[j].vertex_count;
+        }
+        glBufferSubData(GL_ARRAY_BUFFER, (GLintptr)(base * BATCH_FLOATS * sizeof(float)),
+                        (GLsizeiptr)(floats * sizeof(float)), run);
+        for (size_t v = 0; v < count; v++)
+            memcpy(b->positions + 3 * (base + v), run + v * BATCH_FLOATS, 3 * sizeof(float));
+        base += count;
+        k = end;
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    free(run);
+    if (ok)
+        memcpy(b->part_sigs, sigs, n * sizeof *sigs);
+    else /* half written: it matches nothing now, and goes at the frame's end */
+        b->signature = b->layout = 0;
+    for (int v = 0; v < CULLED_VIEWS; v++)
+        b->culled.views[v].valid = false;
+    free(sigs);
+    return ok;
+}
+
 size_t gpu_batch_for(GpuGeometry *g, const Draw *draws, size_t n)
 {
     BatchPart *parts = malloc(n * sizeof *parts);
@@ -255,19 +321,35 @@ size_t gpu_batch_for(GpuGeometry *g, const Draw *draws, size_t n)
             g->batches[k].used = true;
             return k;
         }
+    /* the same shapes, some moved or recoloured: only their vertices are
+     * written again (issue 15: a batch of 10,000 shapes of which 1,000
+     * move is not merged anew every frame) */
+    uint64_t shape = batch_layout(parts, n);
+    for (size_t k = 0; k < g->nbatches; k++)
+        if (g->batches[k].layout == shape && g->batches[k].nparts == n && !g->batches[k].used &&
+            batch_update(&g->batches[k], parts, n)) {
+            free(parts);
+            g->batches[k].signature = sig;
+            g->batches[k].used = true;
+            return k;
+        }
     BatchData data;
-    bool ok = batch_merge(parts, n, &data);
-    free(parts);
-    if (!ok)
-        return NO_INDEX;
-    if (!GROW(g->batches, g->batches_cap, g->nbatches + 1, 8)) {
+    if (!batch_merge(parts, n, &data) || !GROW(g->batches, g->batches_cap, g->nbatches + 1, 8)) {
         batch_data_free(&data);
+        free(parts);
         return NO_INDEX;
     }
     GpuBatch *b = &g->batches[g->nbatches++];
     memset(b, 0, sizeof *b);
     b->signature = sig;
+    b->layout = shape;
     b->used = true;
+    b->part_sigs = malloc(n * sizeof *b->part_sigs);
+    if (b->part_sigs) {
+        b->nparts = n;
+        for (size_t k = 0; k < n; k++)
+            b->part_sigs[k] = batch_part_signature(&parts[k]);
+    }
     b->index_count = (GLsizei)data.index_count;
     glGenVertexArrays(1, &b->vao);
     glBindVertexArray(b->vao);
@@ -297,6 +379,7 @@ size_t gpu_batch_for(GpuGeometry *g, const Draw *draws, size_t n)
         data.indices = NULL;
     }
     batch_data_free(&data);
+    free(parts);
     return g->nbatches - 1;
 }
 

@@ -44,6 +44,9 @@ typedef struct {
 
 typedef struct {
     uint64_t signature;
+    uint64_t layout;       /* batch_layout: its parts' meshes in order */
+    uint64_t *part_sigs;   /* batch_part_signature of each part */
+    size_t nparts;
     bool used;
     GLuint vao, buffers[2];
     GLsizei index_count;
