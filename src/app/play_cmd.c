@@ -83,7 +83,8 @@ typedef struct {
     FILE *record;
     bool record_failed;
     double now;              /* this frame's time */
-    double last_input;       /* the time of the last input sent */
+    WindowEvent release;     /* a release kept for the next frame */
+    bool has_release;
     double t0;               /* the session's first frame */
     int width, height;       /* the framebuffer drawn into */
     /* the pointer */
@@ -159,35 +160,28 @@ static void take_script_messages(Player *p)
     rewind(p->scripts);
 }
 
-/* One line of the recording at time `at`: the time from the session's
- * start, written so that it reads back the same. */
-static void record_at(Player *p, double at, const char *line)
+/* One line of the recording: the time from the session's start, written
+ * so that it reads back the same. */
+static void record_line(Player *p, const char *line)
 {
     if (!p->record)
         return;
     char t[40];
-    format_double(at - p->t0, t, sizeof t);
+    format_double(p->now - p->t0, t, sizeof t);
     if (fprintf(p->record, "%s %s\n", t, line) < 0)
         p->record_failed = true;
 }
 
-static void record_line(Player *p, const char *line) { record_at(p, p->now, line); }
-
-/* Input for this frame's tick; a second one in the same frame (a press
- * and a release) goes a millisecond later, to the next tick: in one
- * timestamp a sensor's eventOut sends once (4.10.4), so the release's
- * isActive FALSE would be lost. */
+/* Input for this frame's tick. */
 static void send_input(Player *p, const Input *in)
 {
-    double at = p->now > p->last_input ? p->now : p->last_input + 0.001;
-    if (!interaction_send(p->w, in, at)) {
+    if (!interaction_send(p->w, in, p->now)) {
         note(p, "out of memory: input lost");
         return;
     }
-    p->last_input = at;
     char line[256];
     input_format(in, line, sizeof line);
-    record_at(p, at, line);
+    record_line(p, line);
 }
 
 static void send_pointer(Player *p)
@@ -268,7 +262,20 @@ static void take_input(Player *p)
 {
     double mono = seconds_of(CLOCK_MONOTONIC);
     WindowEvent ev;
+    if (p->has_release) {
+        p->has_release = false;
+        on_button(p, &p->release);
+    }
     while (window_next_event(p->win, &ev)) {
+        if (ev.kind == WINDOW_EVENT_BUTTON && !ev.down && ev.button == 0 && p->button == BUTTON_PRESSED) {
+            /* a click within one frame: the release waits for the next
+             * tick, since in the press's timestamp a sensor's isActive
+             * sends once (4.10.4), and the press must reach the sensor
+             * before the drag is taken for navigation */
+            p->release = ev;
+            p->has_release = true;
+            break;
+        }
         if (ev.kind == WINDOW_EVENT_MOTION) {
             p->mx = ev.x;
             p->my = ev.y;

@@ -22,11 +22,12 @@ void world_bind(World *w, Node *n, bool bind);
  * tick. */
 void world_skip_first_bind(World *w, BindKind kind);
 
-/* 6.53: an Anchor's "#Name", Browser.loadURL's and a Viewpoint the user
- * picks are jumped to whatever their jump field says: who binds so tells
- * the world (the set_bind may come later in the tick), and the viewer
- * (src/nodes/interaction.c) asks when the binding changes. The request
- * lasts until the end of the tick. */
+/* 6.53: an Anchor's "#Name", Browser.loadURL's, a Viewpoint the user
+ * picks and a replaced world's first are jumped to whatever their jump
+ * field says: who binds so tells the world (the set_bind may come later),
+ * and the viewer (src/nodes/interaction.c) asks when the binding changes;
+ * the request lasts until that Viewpoint is bound, or another is asked
+ * for. */
 void world_request_jump(World *w, const Node *viewpoint);
 const Node *world_jump_requested(const World *w);
 void world_clear_jump(World *w);

@@ -99,6 +99,10 @@ bool world_replace_roots(World *w, const Value *nodes, Node *first[BIND_KINDS])
     free(seen);
     free(s->statements.items);
     s->statements = kept;
+    /* 6.53: the new world's first Viewpoint is jumped to whatever its
+     * jump field says (as loadURL's, replaceWorld's and an Anchor's) */
+    if (first[BIND_VIEWPOINT])
+        world_request_jump(w, first[BIND_VIEWPOINT]);
     world_release(w, old, nold);
     free(old);
     return true;

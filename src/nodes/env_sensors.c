@@ -109,7 +109,8 @@ void env_sensors_tick(Interaction *ia, double now)
     SensorItem *places = malloc((n ? n : 1) * sizeof *places);
     if (!places)
         return;
-    memcpy(places, f->env, n * sizeof *places);
+    if (n)
+        memcpy(places, f->env, n * sizeof *places);
     Frame view = *f; /* the camera of this tick, for every sensor */
     for (size_t k = 0; k < n; k++) {
         Node *s = (Node *)places[k].node;

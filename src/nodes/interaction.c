@@ -49,9 +49,9 @@ static bool follow_binding(Interaction *ia);
 
 static void ia_tick(World *w, void *data, double now)
 {
+    (void)w;
     Interaction *ia = data;
-    follow_binding(ia); /* a jump asked for binds in this tick or not at all */
-    world_clear_jump(w);
+    follow_binding(ia);
     env_sensors_tick(ia, now);
 }
 
@@ -155,12 +155,14 @@ static bool follow_binding(Interaction *ia)
 {
     const Node *vp = world_bound(ia->w, BIND_VIEWPOINT);
     double bt = vp ? vp->values[F_Viewpoint_bindTime].u.t : 0.0;
-    if (vp == ia->vp_seen && bt == ia->vp_bind_time)
+    if (vp == ia->vp_seen && bt == ia->vp_bind_time && !ia->replaced)
         return true;
     bool first = !ia->vp_seen && !ia->view_version;
-    bool jump = !vp || vp->values[F_Viewpoint_jump].u.b || vp == world_jump_requested(ia->w) || ia->replaced;
+    bool asked = vp && vp == world_jump_requested(ia->w);
+    bool jump = !vp || vp->values[F_Viewpoint_jump].u.b || asked || ia->replaced;
     const Node *was = ia->vp_seen;
-    world_clear_jump(ia->w);
+    if (asked) /* another bind seen first leaves the request for its own */
+        world_clear_jump(ia->w);
     ia->replaced = false;
     ia->vp_seen = vp;
     ia->vp_bind_time = bt;

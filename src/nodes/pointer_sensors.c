@@ -166,16 +166,22 @@ static void set_status(Interaction *ia, const Node *anchor)
 static void update_over(Interaction *ia, const Pointing *p)
 {
     World *w = ia->w;
-    for (size_t k = 0; k < ia->nover;) {
-        Node *n = ia->over[k].node;
-        if (reached(p, n)) {
-            k++;
+    /* the ones left, from a copy: each isOver FALSE may change the list */
+    size_t count = ia->nover;
+    Node **was = malloc((count ? count : 1) * sizeof *was);
+    if (!was)
+        return;
+    for (size_t k = 0; k < count; k++)
+        was[k] = ia->over[k].node;
+    for (size_t k = 0; k < count; k++) {
+        Node *n = was[k];
+        if (reached(p, n) || !over_entry(ia, n))
             continue;
-        }
-        over_remove(ia, n); /* the last one moves to k */
+        over_remove(ia, n);
         if (is_type(n, STANDARD_TouchSensor))
             send_bool(w, n, F_TouchSensor_isOver, false);
     }
+    free(was);
     const Node *anchor = NULL;
     for (size_t k = 0; k < p->nsensors; k++) {
         const SensorItem *si = &p->sensors[k];
@@ -489,7 +495,7 @@ void pointer_pressed(Interaction *ia)
             continue;
         }
         mat4_point(&a->inverse, p.h.point, a->hit);
-        a->over = true;
+        a->over = over_entry(ia, a->node) != NULL; /* isOver TRUE was sent */
         if (is_type(a->node, STANDARD_SphereSensor)) {
             a->radius = sqrt(dot3(a->hit, a->hit));
         } else if (is_type(a->node, STANDARD_CylinderSensor)) {
@@ -544,8 +550,11 @@ void pointer_released(Interaction *ia)
     free(active);
     update_over(ia, &p);
     pointing_free(&p);
-    if (follow)
-        world_request_jump(w, anchor_follow(w, (Node *)follow));
+    if (follow) {
+        const Node *vp = anchor_follow(w, (Node *)follow);
+        if (vp)
+            world_request_jump(w, vp);
+    }
 }
 
 void pointer_forget(Interaction *ia, const bool *gone, size_t count)

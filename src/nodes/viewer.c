@@ -83,10 +83,11 @@ void rotation_of_matrix(const Mat4 *m, float out[4])
     for (int j = 0; j < 3; j++)
         for (int i = 0; i < 3; i++)
             c[j][i] = m->m[j * 4 + i];
-    /* a mirror (det < 0) is no rotation: its Z turned back makes one */
+    /* a mirror (det < 0) is no rotation: its X turned back makes one,
+     * keeping where -Z looks and where Y is up */
     if (mat4_det3(m) < 0.0)
         for (int i = 0; i < 3; i++)
-            c[2][i] = -c[2][i];
+            c[0][i] = -c[0][i];
     for (int j = 0; j < 3; j++) {
         for (int p = 0; p < j; p++) {
             double d = c[j][0] * c[p][0] + c[j][1] * c[p][1] + c[j][2] * c[p][2];
