@@ -8,11 +8,10 @@
 #include <cmocka.h>
 
 #include "test_util.h"
-#include "../src/nodes/mesh.h"
+#include "mesh_text.h"
 
 #include <math.h>
 
-#define HDR "#VRML V2.0 utf8\n"
 #define EPS 1e-5
 #define SQRT2 1.41421356237309504880
 
@@ -24,25 +23,8 @@ static void near(double got, double want)
     }
 }
 
-/* Parses a world whose first node is a geometry node or a Shape holding
- * one, builds the mesh and frees the scene (a Mesh never points into it). */
-static bool try_build(const char *body, Mesh *m)
-{
-    char text[8192];
-    snprintf(text, sizeof text, HDR "%s", body);
-    Parsed p;
-    parsed_text(&p, text);
-    if (!p.scene)
-        diag_print(&p.diags, stderr);
-    assert_non_null(p.scene);
-    const Node *n = top_node(p.scene, 0);
-    assert_non_null(n);
-    if (strcmp(n->type->name, "Shape") == 0)
-        n = field_of(n, "geometry")->u.node;
-    bool ok = mesh_build(n, m, NULL, NULL);
-    parsed_free(&p);
-    return ok;
-}
+/* The mesh of the world `body` (mesh_text.h). */
+static bool try_build(const char *body, Mesh *m) { return mesh_from_text(body, m); }
 
 static void build(const char *body, Mesh *m)
 {

@@ -10,13 +10,12 @@
 #include <cmocka.h>
 
 #include "test_util.h"
-#include "../src/nodes/mesh.h"
+#include "mesh_text.h"
 #include "../src/nodes/mesh_bvh.h"
 
 #include <math.h>
 #include <stdlib.h>
 
-#define HDR "#VRML V2.0 utf8\n"
 #define EPS 1e-9
 
 static void near(double got, double want, double eps)
@@ -34,20 +33,8 @@ static void near3(const double got[3], double x, double y, double z)
     near(got[2], z, EPS);
 }
 
-/* The mesh of the geometry node `body` (the scene is freed: a Mesh never
- * points into it). */
-static void build_mesh(const char *body, Mesh *m)
-{
-    char text[4096];
-    snprintf(text, sizeof text, HDR "%s", body);
-    Parsed p;
-    parsed_text(&p, text);
-    if (!p.scene)
-        diag_print(&p.diags, stderr);
-    assert_non_null(p.scene);
-    assert_true(mesh_build(top_node(p.scene, 0), m, NULL, NULL));
-    parsed_free(&p);
-}
+/* The mesh of the geometry node `body` (mesh_text.h). */
+static void build_mesh(const char *body, Mesh *m) { assert_true(mesh_from_text(body, m)); }
 
 static MeshBvh *bvh_of(const char *body)
 {

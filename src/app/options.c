@@ -1,12 +1,30 @@
 /* Argument helpers. */
 #include "options.h"
 
+#include "../nodes/catalog.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+
+int command_main(int (*cmd)(const Registry *reg, int argc, char **argv), int argc, char **argv)
+{
+    DiagList diags;
+    diag_init(&diags);
+    Registry reg;
+    registry_init(&reg);
+    if (!catalog_register(&reg, &diags)) {
+        diag_print(&diags, stderr);
+        return 2;
+    }
+    int rc = cmd(&reg, argc - 1, argv + 1);
+    registry_free(&reg);
+    diag_free(&diags);
+    return rc;
+}
 
 bool option_number(const char *s, double *out)
 {

@@ -2,10 +2,14 @@
 #ifndef VRML_OPTIONS_H
 #define VRML_OPTIONS_H
 
+#include "../core/registry.h"
 #include "../script/scripting.h"
 
 #include <stdbool.h>
 
+/* The main of a program that is one subcommand (vrml-snap, vrml-play):
+ * the node catalogue, then cmd with the arguments after argv[0]. */
+int command_main(int (*cmd)(const Registry *reg, int argc, char **argv), int argc, char **argv);
 /* A whole argument as a finite number. */
 bool option_number(const char *s, double *out);
 /* The Script options of trace and snap at argv[*k]: --script-timeout
