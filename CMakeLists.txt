@@ -34,6 +34,7 @@ add_library(vrml_core STATIC
   src/core/lexer.c
   src/core/name_map.c
   src/core/number_scan.c
+  src/core/number_text.c
   src/core/parse_proto.c
   src/core/parse_route.c
   src/core/parse_script.c
@@ -43,6 +44,7 @@ add_library(vrml_core STATIC
   src/core/registry.c
   src/core/resource.c
   src/core/scene.c
+  src/core/text_buffer.c
   src/core/value.c
   src/core/value_print.c
   src/core/writer.c)
@@ -164,7 +166,8 @@ target_link_libraries(vrml_gl PUBLIC vrml_nodes vrml_render_math vrml_glad)
 # textures, with whatever GL context the program has: none is linked here.
 add_library(vrml_snapshot STATIC
   src/render/headless.c
-  src/render/snapshot.c)
+  src/render/snapshot.c
+  src/render/snapshot_log.c)
 target_link_libraries(vrml_snapshot PUBLIC vrml_gl vrml_image vrml_sha256)
 
 # Headless: the OSMesa context, and snapshots read straight from it.

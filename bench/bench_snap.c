@@ -105,7 +105,9 @@ static void run(const Registry *reg, const char *name, const char *text, size_t 
     char path[300];
     snprintf(path, sizeof path, "%s/snapshots.jsonl", dir);
     FILE *jsonl = fopen(path, "w");
-    SnapshotSink sink = { dir, jsonl, NULL };
+    SnapshotLog log;
+    snapshot_log_init(&log, jsonl);
+    SnapshotSink sink = { dir, &log };
     for (int k = -1; k < frames; k++) {
         sim_clock_set(&clock, (k + 1) * 0.1);
         world_tick(w);
@@ -124,6 +126,7 @@ static void run(const Registry *reg, const char *name, const char *text, size_t 
             st[k] = t3 - t2;
         }
     }
+    snapshot_log_free(&log);
     fclose(jsonl);
     double frame = median_of(ft, frames), snapshot = median_of(st, frames);
     static const char *const ways[] = { "auto", "forward", "deferred" };

@@ -25,6 +25,7 @@ add_test(NAME corpus_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus_check.sh
 add_test(NAME openvrml_parser_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openvrml_check.sh
          $<TARGET_FILE:vrml> ${CORPUS}/openvrml-tests)
 vrml_unit_test(test_numbers)
+vrml_unit_test(test_number_text)
 vrml_unit_test(test_writer)
 vrml_unit_test(test_events)
 vrml_unit_test(test_mesh)
@@ -83,12 +84,13 @@ add_test(NAME snap_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_d
          $<TARGET_FILE:vrml-snap> ${PROJECT_SOURCE_DIR}/worlds/animated_lights.wrl)
 add_test(NAME snap_out_folders COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_out_folders.sh
          $<TARGET_FILE:vrml-snap> ${PROJECT_SOURCE_DIR}/worlds/animated_lights.wrl)
+add_test(NAME snap_fields COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_fields.sh $<TARGET_FILE:vrml-snap>)
 # a world a Script animates, Math.random included (issue 9)
 add_test(NAME snap_determinism_script COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_determinism.sh
          $<TARGET_FILE:vrml-snap> ${PROJECT_SOURCE_DIR}/worlds/script_orbit.wrl)
 set_tests_properties(test_render test_render_nodes test_animated test_geometry_events test_transparency
   test_render_warnings test_corpus_snap
-  snap_determinism snap_determinism_script snap_out_folders PROPERTIES
+  snap_determinism snap_determinism_script snap_out_folders snap_fields PROPERTIES
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/render/lsan.supp")
 
 # The player (vrml-play) in a window under Xvfb: its --timeline snapshots
@@ -113,7 +115,7 @@ endif()
 
 # `ctest -L fast`: the unit tests and golden traces, a few seconds, for
 # the edit loop (no corpus, no GL). CI runs everything.
-set_tests_properties(test_catalog_spec test_parser test_numbers test_writer test_events test_mesh test_mesh_bvh test_viewer test_small_stack test_unimplemented
+set_tests_properties(test_catalog_spec test_parser test_numbers test_number_text test_writer test_events test_mesh test_mesh_bvh test_viewer test_small_stack test_unimplemented
   test_world_changes test_scripts
   worlds_check golden_traces timeline_errors test_lighting test_sha256 test_cull test_plan
   PROPERTIES LABELS fast)

@@ -86,8 +86,11 @@ static void test_fields_and_pixels_follow_the_interpolators(void **state)
         char *log = NULL;
         size_t len = 0;
         FILE *jsonl = open_memstream(&log, &len);
-        SnapshotSink sink = { dir, jsonl, NULL };
+        SnapshotLog slog;
+        snapshot_log_init(&slog, jsonl);
+        SnapshotSink sink = { dir, &slog };
         assert_true(snapshot_write(&sink, k, want[k].t, rgb, W, H, w, p.scene, &f, false, &d));
+        snapshot_log_free(&slog);
         fclose(jsonl);
         if (!strstr(log, want[k].color) || !strstr(log, want[k].intensity))
             fprintf(stderr, "log: %s", log);

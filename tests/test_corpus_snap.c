@@ -65,7 +65,9 @@ static void test_every_corpus_world_snaps(void **state)
         snprintf(jsonl_path, sizeof jsonl_path, "%s/snapshots.jsonl", dir);
         FILE *jsonl = fopen(jsonl_path, "w");
         bool ok = w && drawing && jsonl;
-        SnapshotSink sink = { dir, jsonl, NULL };
+        SnapshotLog log;
+        snapshot_log_init(&log, jsonl);
+        SnapshotSink sink = { dir, &log };
         for (int k = 0; k < 2 && ok; k++) {
             sim_clock_set(&clock, k);
             world_tick(w);
@@ -110,6 +112,7 @@ static void test_every_corpus_world_snaps(void **state)
                 mismatched++;
             }
         }
+        snapshot_log_free(&log);
         if (jsonl)
             fclose(jsonl);
         int lines = 0;

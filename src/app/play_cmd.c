@@ -457,7 +457,9 @@ static int run_timeline(Player *p, SimClock *clock, const Timeline *tl, const Ti
     for (size_t k = 0; k < tl->count; k++)
         ticks[nsteps + k] = tl->items[k].t;
     qsort(ticks, nticks, sizeof *ticks, compare_doubles);
-    SnapshotSink sink = { out_dir, NULL, NULL };
+    SnapshotLog log;
+    snapshot_log_init(&log, NULL);
+    SnapshotSink sink = { out_dir, NULL };
     if (snaps->count) {
         char jpath[4096];
         if (!make_folders(out_dir)) {
@@ -469,7 +471,8 @@ static int run_timeline(Player *p, SimClock *clock, const Timeline *tl, const Ti
             fprintf(stderr, "vrml play: cannot write '%s': %s\n", jpath, strerror(errno));
             goto done;
         }
-        sink.jsonl = jsonl;
+        log.out = jsonl;
+        sink.log = &log;
     }
     size_t next = 0;
     for (size_t k = 0; k < nticks && !p->quit; k++) {
@@ -511,6 +514,7 @@ static int run_timeline(Player *p, SimClock *clock, const Timeline *tl, const Ti
     }
     rc = 0;
 done:
+    snapshot_log_free(&log);
     if (jsonl && fclose(jsonl) != 0 && rc == 0) {
         fprintf(stderr, "vrml play: error writing snapshots.jsonl\n");
         rc = 1;

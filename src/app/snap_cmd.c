@@ -1,5 +1,5 @@
 /* vrml snap WORLD [--at T,T...] [--every S --until U] [--timeline FILE]
- *            [--size WxH] [--viewpoint NAME] [--fields A.x,B.y] [--aa]
+ *            [--size WxH] [--viewpoint NAME] [--fields A.x,B.y|changed] [--aa]
  *            [--script-timeout S] [--script-memory MB] --out DIR
  * Headless (OSMesa) renders on the simulated clock: at each snapshot time
  * the world runs to that time, then the frame is drawn from the current
@@ -58,7 +58,7 @@ static bool add_time(Times *t, double v)
 static int usage(void)
 {
     fputs("usage: vrml snap WORLD --out DIR [--at T,T...] [--every S --until U] [--timeline FILE]\n"
-          "                 [--size WxH] [--viewpoint NAME] [--fields A.x,B.y] [--aa]\n"
+          "                 [--size WxH] [--viewpoint NAME] [--fields A.x,B.y|changed] [--aa]\n"
           "                 [--script-timeout SECONDS] [--script-memory MB]\n", stderr);
     return 2;
 }
@@ -169,7 +169,8 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
     FILE *jsonl = NULL;
     unsigned char *rgb = NULL;
     double *ticks = NULL;
-    char **fields = NULL;
+    SnapshotLog log;
+    snapshot_log_init(&log, NULL);
     /* what the runtime could not do as the world says, printed as it
      * comes (the sink), kept for nothing else */
     DiagList runtime;
@@ -215,15 +216,9 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
         goto cleanup;
     }
     qsort(snaps.at, snaps.nat, sizeof *snaps.at, compare_doubles);
-    if (fields_arg) {
-        size_t n = 1;
-        for (const char *p = fields_arg; *p; p++)
-            n += *p == ',';
-        fields = calloc(n + 1, sizeof *fields);
-        char *save = NULL;
-        size_t k = 0;
-        for (char *tok = strtok_r(fields_arg, ",", &save); tok && fields; tok = strtok_r(NULL, ",", &save))
-            fields[k++] = tok;
+    if (fields_arg && !snapshot_log_set_fields(&log, fields_arg)) {
+        fprintf(stderr, "vrml snap: out of memory\n");
+        goto cleanup;
     }
     if (!make_folders(out_dir)) {
         fprintf(stderr, "vrml snap: cannot make '%s': %s\n", out_dir, strerror(errno));
@@ -236,6 +231,7 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
         fprintf(stderr, "vrml snap: cannot write '%s': %s\n", jpath, strerror(errno));
         goto cleanup;
     }
+    log.out = jsonl;
     ctx = offscreen_new(width * ss, height * ss, &runtime);
     drawing = ctx && headless_init(&h, NULL, &runtime);
     rgb = malloc((size_t)width * (size_t)height * 3);
@@ -256,7 +252,7 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
         ticks[snaps.nat + k] = tl.items[k].t;
     ticks[nticks - 1] = snaps.at[0] < 0.0 ? snaps.at[0] : 0.0;
     qsort(ticks, nticks, sizeof *ticks, compare_doubles);
-    SnapshotSink sink = { out_dir, jsonl, (const char *const *)fields };
+    SnapshotSink sink = { out_dir, &log };
     bool progress = isatty(fileno(stderr)) && snaps.nat > 1;
     size_t next = 0;
     for (size_t k = 0; k < nticks; k++) {
@@ -286,7 +282,7 @@ cleanup:
     }
     free(ticks);
     free(rgb);
-    free(fields);
+    snapshot_log_free(&log);
     if (drawing)
         headless_free(&h);
     diag_free(&runtime);

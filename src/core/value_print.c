@@ -2,6 +2,8 @@
  * (value_print.h). */
 #include "value_print.h"
 
+#include "number_text.h"
+
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -25,67 +27,88 @@ void format_double(double d, char *buf, size_t n)
     }
 }
 
+/* The runs that need no escape are copied whole. */
+void value_format_escaped(TextBuffer *out, const char *s, ValueStyle style)
+{
+    const char *run = s ? s : "";
+    for (const char *c = run;; c++) {
+        unsigned char u = (unsigned char)*c;
+        if (u && u != '"' && u != '\\' && !(style == VALUE_JSON && u < 0x20))
+            continue;
+        text_put(out, run, (size_t)(c - run));
+        if (!u)
+            return;
+        if (u == '"' || u == '\\') {
+            text_putc(out, '\\');
+            text_putc(out, (char)u);
+        } else {
+            text_printf(out, "\\u%04x", u);
+        }
+        run = c + 1;
+    }
+}
+
+void value_format_string(TextBuffer *out, const char *s, ValueStyle style)
+{
+    text_putc(out, '"');
+    value_format_escaped(out, s, style);
+    text_putc(out, '"');
+}
+
 void value_print_string(FILE *out, const char *s, ValueStyle style)
 {
-    fputc('"', out);
-    for (const unsigned char *c = (const unsigned char *)(s ? s : ""); *c; c++) {
-        if (*c == '"' || *c == '\\')
-            fputc('\\', out);
-        if (style == VALUE_JSON && *c < 0x20)
-            fprintf(out, "\\u%04x", *c);
-        else
-            fputc(*c, out);
-    }
-    fputc('"', out);
+    TextBuffer b;
+    text_init(&b);
+    value_format_string(&b, s, style);
+    fwrite(b.data, 1, b.len, out);
+    text_free(&b);
 }
 
-static void put_number(FILE *out, double v, const char *format, ValueStyle style)
-{
-    if (style == VALUE_JSON && !isfinite(v))
-        fputs("null", out); /* JSON has no inf or NaN */
-    else
-        fprintf(out, format, v);
-}
-
-static void put_float(FILE *out, float f, ValueStyle style)
+static void put_float(TextBuffer *out, float f, ValueStyle style)
 {
     if (style == VALUE_VRML) {
         char buf[32];
         format_float(f, buf, sizeof buf);
-        fputs(buf, out);
+        text_puts(out, buf);
+    } else if (style == VALUE_JSON && !isfinite(f)) {
+        text_puts(out, "null"); /* JSON has no inf or NaN */
     } else {
-        put_number(out, (double)f, "%.6g", style);
+        text_g6(out, (double)f);
     }
 }
 
 /* One SF element of type et at p. */
-static void put_element(FILE *out, ValueType et, const void *p, const ValuePrinter *pr)
+static void put_element(TextBuffer *out, ValueType et, const void *p, const ValuePrinter *pr)
 {
     ValueStyle style = pr->style;
     switch (et) {
     case VT_SFBool:
-        fputs(*(const bool *)p ? (style == VALUE_JSON ? "true" : "TRUE") : (style == VALUE_JSON ? "false" : "FALSE"),
-              out);
+        text_puts(out, *(const bool *)p ? (style == VALUE_JSON ? "true" : "TRUE")
+                                         : (style == VALUE_JSON ? "false" : "FALSE"));
         return;
-    case VT_SFInt32: fprintf(out, "%d", (int)*(const int32_t *)p); return;
-    case VT_SFTime:
+    case VT_SFInt32: text_int(out, *(const int32_t *)p); return;
+    case VT_SFTime: {
+        double t = *(const double *)p;
         if (style == VALUE_VRML) {
             char buf[40];
-            format_double(*(const double *)p, buf, sizeof buf);
-            fputs(buf, out);
+            format_double(t, buf, sizeof buf);
+            text_puts(out, buf);
+        } else if (style == VALUE_JSON && !isfinite(t)) {
+            text_puts(out, "null");
         } else {
-            put_number(out, *(const double *)p, "%.6f", style);
+            text_f6(out, t);
         }
         return;
-    case VT_SFString: value_print_string(out, *(char *const *)p, style); return;
+    }
+    case VT_SFString: value_format_string(out, *(char *const *)p, style); return;
     case VT_SFNode: {
         const Node *n = *(Node *const *)p;
         if (!n || style == VALUE_VRML)
-            fputs(style == VALUE_JSON ? "null" : "NULL", out);
+            text_puts(out, style == VALUE_JSON ? "null" : "NULL");
         else if (style == VALUE_JSON)
-            value_print_string(out, pr->label(pr->user, n), style);
+            value_format_string(out, pr->label(pr->user, n), style);
         else
-            fputs(pr->label(pr->user, n), out);
+            text_puts(out, pr->label(pr->user, n));
         return;
     }
     default: {
@@ -93,43 +116,45 @@ static void put_element(FILE *out, ValueType et, const void *p, const ValuePrint
         int n = value_type_float_count(et);
         bool array = style == VALUE_JSON && n > 1;
         if (array)
-            fputc('[', out);
+            text_putc(out, '[');
         for (int k = 0; k < n; k++) {
             if (k)
-                fputc(array ? ',' : ' ', out);
+                text_putc(out, array ? ',' : ' ');
             put_float(out, f[k], style);
         }
         if (array)
-            fputc(']', out);
+            text_putc(out, ']');
         return;
     }
     }
 }
 
-static void put_image(FILE *out, const Image *img, ValueStyle style)
+static void put_image(TextBuffer *out, const Image *img, ValueStyle style)
 {
     size_t n = (size_t)img->width * (size_t)img->height;
     if (style == VALUE_JSON) {
-        fprintf(out, "[%d,%d,%d", img->width, img->height, img->components);
-        for (size_t k = 0; k < n; k++)
-            fprintf(out, ",%u", (unsigned)img->pixels[k]);
-        fputc(']', out);
+        text_printf(out, "[%d,%d,%d", img->width, img->height, img->components);
+        for (size_t k = 0; k < n; k++) {
+            text_putc(out, ',');
+            text_int(out, img->pixels[k]);
+        }
+        text_putc(out, ']');
         return;
     }
-    fprintf(out, "%d %d %d", img->width, img->height, img->components);
+    text_printf(out, "%d %d %d", img->width, img->height, img->components);
     /* the writer pads each pixel to its components' digits */
     int digits = style == VALUE_VRML ? (img->components ? img->components * 2 : 1) : 1;
     for (size_t k = 0; k < n; k++)
-        fprintf(out, " 0x%0*X", digits, (unsigned)img->pixels[k]);
+        text_printf(out, " 0x%0*X", digits, (unsigned)img->pixels[k]);
 }
 
-static void indent(FILE *out, int depth)
+static void indent(TextBuffer *out, int depth)
 {
     for (int k = 0; k < depth; k++)
-        fputs("  ", out);
+        text_put(out, "  ", 2);
 }
 
-void value_print(FILE *out, const Value *v, const ValuePrinter *p)
+void value_format(TextBuffer *out, const Value *v, const ValuePrinter *p)
 {
     if (v->type == VT_SFImage) {
         put_image(out, &v->u.img, p->style);
@@ -144,34 +169,50 @@ void value_print(FILE *out, const Value *v, const ValuePrinter *p)
     const char *data = v->u.mf.data;
     size_t count = v->u.mf.count;
     if (p->style != VALUE_VRML) {
-        fputc('[', out);
+        text_putc(out, '[');
         for (size_t k = 0; k < count; k++) {
-            if (k)
-                fputs(p->style == VALUE_JSON ? "," : ", ", out);
+            if (k) {
+                if (p->style == VALUE_JSON)
+                    text_putc(out, ',');
+                else
+                    text_put(out, ", ", 2);
+            }
             put_element(out, et, data + k * es, p);
         }
-        fputc(']', out);
+        text_putc(out, ']');
         return;
     }
     if (count == 0) {
-        fputs("[]", out);
+        text_put(out, "[]", 2);
         return;
     }
     /* short values on one line, long ones eight elements a line */
     bool wrap = count > 8;
-    fputs(wrap ? "[\n" : "[ ", out);
+    text_puts(out, wrap ? "[\n" : "[ ");
     for (size_t k = 0; k < count; k++) {
         if (wrap && k % 8 == 0)
             indent(out, p->depth + 1);
         put_element(out, et, data + k * es, p);
         if (k + 1 < count)
-            fputs(wrap && k % 8 == 7 ? ",\n" : ", ", out);
+            text_puts(out, wrap && k % 8 == 7 ? ",\n" : ", ");
     }
     if (wrap) {
-        fputc('\n', out);
+        text_putc(out, '\n');
         indent(out, p->depth);
-        fputc(']', out);
+        text_putc(out, ']');
     } else {
-        fputs(" ]", out);
+        text_put(out, " ]", 2);
     }
+}
+
+void value_print(FILE *out, const Value *v, const ValuePrinter *p)
+{
+    TextBuffer b;
+    text_init(&b);
+    value_format(&b, v, p);
+    if (b.failed)
+        fputs("(out of memory)", out);
+    else
+        fwrite(b.data, 1, b.len, out);
+    text_free(&b);
 }

@@ -14,6 +14,7 @@
 #ifndef VRML_VALUE_PRINT_H
 #define VRML_VALUE_PRINT_H
 
+#include "text_buffer.h"
 #include "value.h"
 
 #include <stdio.h>
@@ -31,6 +32,12 @@ typedef struct {
 void value_print(FILE *out, const Value *v, const ValuePrinter *p);
 /* A string quoted in that style (NULL: empty). */
 void value_print_string(FILE *out, const char *s, ValueStyle style);
+/* The same appended to a TextBuffer (the fast path: no stdio per
+ * character, numbers by number_text.h). */
+void value_format(TextBuffer *out, const Value *v, const ValuePrinter *p);
+void value_format_string(TextBuffer *out, const char *s, ValueStyle style);
+/* The string's escaped text without the quotes. */
+void value_format_escaped(TextBuffer *out, const char *s, ValueStyle style);
 
 /* The shortest round-trip text of a float / double. */
 void format_float(float f, char *buf, size_t n);

@@ -1,20 +1,18 @@
-/* One snapshot: the frame's pixels as DIR/NNNN.png and one JSON line of
- * state (issue 4): index, time, image name, SHA-256 of the RGB bytes,
- * the lights in effect, and every exposedField of every DEF-named node
- * (or the ones asked for) in file order. Floats print %.6g, SFTime %.6f. */
+/* One snapshot: the frame's pixels as DIR/NNNN.png and one line of the
+ * snapshot log (snapshot_log.h). */
 #ifndef VRML_SNAPSHOT_H
 #define VRML_SNAPSHOT_H
 
 #include "../events/world.h"
 #include "headless.h"
 #include "../nodes/scene_walk.h"
+#include "snapshot_log.h"
 
 #include <stdio.h>
 
 typedef struct {
     const char *dir;
-    FILE *jsonl;
-    const char *const *fields; /* "Label.field" names, NULL-terminated; NULL: all */
+    SnapshotLog *log; /* NULL: images only */
 } SnapshotSink;
 
 /* rgb: width*height*3 bytes, rows top to bottom. False with an error in
