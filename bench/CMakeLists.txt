@@ -22,3 +22,6 @@ target_link_libraries(bench_play PRIVATE vrml_snapshot vrml_window)
 
 add_executable(bench_pointer bench_pointer.c)
 target_link_libraries(bench_pointer PRIVATE vrml_nodes)
+
+add_executable(bench_moving bench_moving.c)
+target_link_libraries(bench_moving PRIVATE vrml_headless)

@@ -124,51 +124,64 @@ static void draw_to(Headless *h, OffscreenContext *ctx, const Scene *s, unsigned
 }
 
 /* Issue 15: a batch some of whose shapes moved has those shapes'
- * vertices written again in place; the frame is the one a batch merged
- * anew gives (a renderer_reset forgets every batch), byte for byte, and
- * not the frame before the move. */
-static void test_a_batch_updated_in_place_draws_as_one_merged_anew(void **state)
+ * vertices written again in place, and, culled on the CPU, only their
+ * triangles culled again; the frame is the one a batch merged and culled
+ * anew gives (a renderer_reset forgets every batch), byte for byte and
+ * triangle for triangle, and not the frame before the move. B11 starts
+ * out of view and moves in (a stale culled list would leave it out); B2
+ * moves out of view. Far behind them all, B12 keeps the far plane, and
+ * so the view, the same (the view of a culled list is its key). */
+static void batch_moves(RenderCulling culling)
 {
-    (void)state;
     DiagList d;
     diag_init(&d);
     OffscreenContext *ctx = offscreen_new(W, H, &d);
     assert_non_null(ctx);
     Headless h;
     assert_true(headless_init(&h, NULL, &d));
+    renderer_set_culling(h.renderer, culling);
     char text[8192];
     size_t n = (size_t)snprintf(text, sizeof text, "#VRML V2.0 utf8\nViewpoint { position 0 0 12 }\n");
-    for (int k = 0; k < 12; k++)
+    for (int k = 0; k < 13; k++)
         n += (size_t)snprintf(text + n, sizeof text - n,
-                              "DEF B%d Transform { translation %d %d 0 children Shape {"
+                              "DEF B%d Transform { translation %d %d %d children Shape {"
                               " appearance Appearance { material Material { diffuseColor 0.%d 0.5 0.5 } }"
                               " geometry Box { size 0.8 0.8 0.8 } } }\n",
-                              k, k % 4 * 2 - 3, k / 4 * 2 - 2, k % 10);
+                              k, k == 11 ? 30 : k % 4 * 2 - 3, k / 4 * 2 - 2, k == 12 ? -300 : 0, k % 10);
     Parsed p;
     parsed_text(&p, text);
     assert_non_null(p.scene);
     static unsigned char before[W * H * 4], moved[W * H * 4], anew[W * H * 4];
     draw_to(&h, ctx, p.scene, before, &d);
-    /* two shapes of the batch move, one of them twice */
-    static const int which[] = { 2, 7, 7 };
-    for (int k = 0; k < 3; k++) {
+    /* shapes of the batch move, one of them twice */
+    static const struct { int which; float x, y, z; } moves[] = {
+        { 2, 0.0f, 0.25f, 1.0f }, { 7, 0.5f, 0.25f, 1.0f }, { 7, 1.0f, 0.25f, 1.0f },
+        { 11, 3.0f, 2.0f, 0.0f }, { 2, -30.0f, 0.0f, 0.0f },
+    };
+    for (size_t k = 0; k < sizeof moves / sizeof *moves; k++) {
         Node *t = NULL;
         for (size_t j = 0; j < p.scene->node_count && !t; j++) {
             char name[8];
-            snprintf(name, sizeof name, "B%d", which[k]);
+            snprintf(name, sizeof name, "B%d", moves[k].which);
             Node *c = p.scene->nodes[j];
             if (c && c->name && strcmp(c->name, name) == 0)
                 t = c;
         }
         assert_non_null(t);
-        Value v = { .type = VT_SFVec3f, .u.v = { 0.5f * (float)k, 0.25f, 1.0f, 0 } };
+        Value v = { .type = VT_SFVec3f, .u.v = { moves[k].x, moves[k].y, moves[k].z, 0 } };
         assert_true(node_set_value(t, node_type_field(t->type, "translation"), &v));
         draw_to(&h, ctx, p.scene, moved, &d);
     }
+    RenderStats in_place = renderer_stats(h.renderer);
     renderer_reset(h.renderer);
     draw_to(&h, ctx, p.scene, anew, &d);
+    RenderStats merged = renderer_stats(h.renderer);
     assert_memory_not_equal(before, moved, sizeof moved);
     assert_memory_equal(moved, anew, sizeof moved);
+    assert_int_equal(in_place.triangles_drawn, merged.triangles_drawn);
+    assert_int_equal(in_place.triangles_culled, merged.triangles_culled);
+    if (culling == RENDER_CULLING_ALL) /* back faces, and B2 out of view */
+        assert_true(merged.triangles_culled >= 6 * 12 + 12);
     parsed_free(&p);
     headless_free(&h);
     assert_int_equal(d.count, 0);
@@ -176,11 +189,24 @@ static void test_a_batch_updated_in_place_draws_as_one_merged_anew(void **state)
     offscreen_free(ctx);
 }
 
+static void test_a_batch_updated_in_place_draws_as_one_merged_anew(void **state)
+{
+    (void)state;
+    batch_moves(RENDER_CULLING_OFF);
+}
+
+static void test_a_batch_culled_again_in_part_culls_as_one_culled_anew(void **state)
+{
+    (void)state;
+    batch_moves(RENDER_CULLING_ALL);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fields_and_pixels_follow_the_interpolators),
         cmocka_unit_test(test_a_batch_updated_in_place_draws_as_one_merged_anew),
+        cmocka_unit_test(test_a_batch_culled_again_in_part_culls_as_one_culled_anew),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

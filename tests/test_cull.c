@@ -31,7 +31,7 @@ static bool kept(const CullView *v, const double win[3][2])
     }
     const uint32_t idx[3] = { 0, 1, 2 };
     uint32_t out[3] = { 9, 9, 9 };
-    size_t n = cull_triangles(v, p, 3, idx, 3, out);
+    size_t n = cull_triangles(v, p, 0, 3, idx, 3, out);
     assert_true(n == 0 || n == 3);
     if (n == 3)
         assert_true(out[0] == 0 && out[1] == 1 && out[2] == 2);
@@ -106,22 +106,22 @@ static void test_clipping(void **state)
     const uint32_t idx[3] = { 0, 1, 2 };
     uint32_t out[3];
     const float in_view[9] = { -1, -1, -5, 1, -1, -5, 0, 1, -5 };
-    assert_int_equal(cull_triangles(&v, in_view, 3, idx, 3, out), 3);
+    assert_int_equal(cull_triangles(&v, in_view, 0, 3, idx, 3, out), 3);
     const float behind[9] = { -1, -1, 5, 1, -1, 5, 0, 1, 5 }; /* all behind the eye */
-    assert_int_equal(cull_triangles(&v, behind, 3, idx, 3, out), 0);
+    assert_int_equal(cull_triangles(&v, behind, 0, 3, idx, 3, out), 0);
     const float too_near[9] = { -0.1f, -0.1f, -0.5f, 0.1f, -0.1f, -0.5f, 0, 0.1f, -0.5f };
-    assert_int_equal(cull_triangles(&v, too_near, 3, idx, 3, out), 0);
+    assert_int_equal(cull_triangles(&v, too_near, 0, 3, idx, 3, out), 0);
     const float too_far[9] = { -1, -1, -200, 1, -1, -200, 0, 1, -200 };
-    assert_int_equal(cull_triangles(&v, too_far, 3, idx, 3, out), 0);
+    assert_int_equal(cull_triangles(&v, too_far, 0, 3, idx, 3, out), 0);
     /* from in front of the eye to behind it: clipped by GL, kept */
     const float crossing[9] = { -1, -1, -5, 1, -1, -5, 0, 1, 5 };
-    assert_int_equal(cull_triangles(&v, crossing, 3, idx, 3, out), 3);
+    assert_int_equal(cull_triangles(&v, crossing, 0, 3, idx, 3, out), 3);
     /* wholly left of the view, though it spans the depth range */
     const float left[9] = { -50, 0, -5, -40, 0, -5, -45, 1, -50 };
-    assert_int_equal(cull_triangles(&v, left, 3, idx, 3, out), 0);
+    assert_int_equal(cull_triangles(&v, left, 0, 3, idx, 3, out), 0);
     /* an index past the vertices: GL's to judge */
     const uint32_t bad[3] = { 0, 1, 7 };
-    assert_int_equal(cull_triangles(&v, behind, 3, bad, 3, out), 3);
+    assert_int_equal(cull_triangles(&v, behind, 0, 3, bad, 3, out), 3);
 }
 
 /* The kept triangles keep their order; a trailing partial triangle goes. */
@@ -132,7 +132,7 @@ static void test_order(void **state)
     const float p[12] = { -0.8f, -0.8f, 0, 0.8f, -0.8f, 0, -0.8f, 0.8f, 0, 0.8f, 0.8f, 0 };
     const uint32_t idx[11] = { 0, 1, 2, 0, 2, 1, 1, 3, 2, 0, 1 }; /* front, back, front, 2 left over */
     uint32_t out[11];
-    assert_int_equal(cull_triangles(&v, p, 4, idx, 11, out), 6);
+    assert_int_equal(cull_triangles(&v, p, 0, 4, idx, 11, out), 6);
     const uint32_t want[6] = { 0, 1, 2, 1, 3, 2 };
     assert_memory_equal(out, want, sizeof want);
 }

@@ -57,6 +57,10 @@ typedef struct {
     size_t sensor_first, sensor_count; /* the lowest enabled sensors */
     size_t collision;                  /* the innermost Collision + 1 */
     bool collidable;
+    /* pass 1: the Transforms above the node walked, whose matrices only a
+     * bound node's place needs (computed then, not for every node) */
+    const Node **path;
+    size_t path_len, path_cap;
 } Walk;
 
 static bool is_pointer_sensor(const Node *c)
@@ -96,14 +100,19 @@ static void group_sensors(Walk *w, const Node *group, const Value *children, con
 }
 
 /* Pass 1 finds the bound node (or, with no World, the first) and the
- * transform it stands under. */
-static void bind_node(Walk *w, const Node *n, const Mat4 *m, const Node *want, const Node **slot, Mat4 *model)
+ * transform it stands under: only Transforms change the matrix in pass 1
+ * (Billboards turn to a viewer not known yet), so it is theirs on the
+ * path, applied in the same order as pass 2 does. */
+static void bind_node(Walk *w, const Node *n, const Node *want, const Node **slot, Mat4 *model)
 {
     bool match = w->bound ? n == want : !*slot;
     if (match && !w->viewer_known) {
         *slot = n;
-        if (model)
-            *model = *m;
+        if (model) {
+            mat4_identity(model);
+            for (size_t k = 0; k < w->path_len; k++)
+                transform_matrix(w->path[k], model);
+        }
     }
 }
 
@@ -328,8 +337,16 @@ static void walk_node(Walk *w, const Node *raw, const Mat4 *parent)
     Mat4 m = *parent;
     Frame *f = w->f;
     if (is_type(n, STANDARD_Transform)) {
-        transform_matrix(n, &m);
-        walk_children(w, n, true, node_known(n, WF_children), &m);
+        if (w->viewer_known) {
+            transform_matrix(n, &m);
+            walk_children(w, n, true, node_known(n, WF_children), &m);
+        } else if (GROW(w->path, w->path_cap, w->path_len + 1, 16)) {
+            w->path[w->path_len++] = n;
+            walk_children(w, n, true, node_known(n, WF_children), &m);
+            w->path_len--;
+        } else {
+            w->ok = false;
+        }
     } else if (is_type(n, STANDARD_Group) || is_type(n, STANDARD_Anchor)) {
         walk_children(w, n, true, node_known(n, WF_children), &m);
     } else if (is_type(n, STANDARD_Collision)) {
@@ -367,13 +384,13 @@ static void walk_node(Walk *w, const Node *raw, const Mat4 *parent)
                 f->lights[f->nlights++] = (LightItem){ n, m };
         }
     } else if (is_type(n, STANDARD_Viewpoint)) {
-        bind_node(w, n, &m, w->bound ? w->bound->viewpoint : NULL, &f->viewpoint, &f->viewpoint_model);
+        bind_node(w, n, w->bound ? w->bound->viewpoint : NULL, &f->viewpoint, &f->viewpoint_model);
     } else if (is_type(n, STANDARD_NavigationInfo)) {
-        bind_node(w, n, &m, w->bound ? w->bound->navigation : NULL, &f->navigation, NULL);
+        bind_node(w, n, w->bound ? w->bound->navigation : NULL, &f->navigation, NULL);
     } else if (is_type(n, STANDARD_Background)) {
-        bind_node(w, n, &m, w->bound ? w->bound->background : NULL, &f->background, &f->background_model);
+        bind_node(w, n, w->bound ? w->bound->background : NULL, &f->background, &f->background_model);
     } else if (is_type(n, STANDARD_Fog)) {
-        bind_node(w, n, &m, w->bound ? w->bound->fog : NULL, &f->fog, &f->fog_model);
+        bind_node(w, n, w->bound ? w->bound->fog : NULL, &f->fog, &f->fog_model);
     }
     w->nesting--;
     if (n->id < w->node_count)
@@ -469,6 +486,7 @@ bool frame_collect(const Scene *s, const Bound *bound, Frame *frame)
     w.viewer_known = true;
     walk_all(&w, s); /* pass 2: what is drawn, and lights */
     free(w.stack);
+    free(w.path);
     free(w.on_path);
     return w.ok;
 }

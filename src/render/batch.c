@@ -19,29 +19,25 @@ static uint64_t mix(uint64_t h, const void *data, size_t n)
     return h;
 }
 
-static uint64_t mix_part(uint64_t h, const BatchPart *b)
+uint64_t batch_part_signature(const BatchPart *b)
 {
+    uint64_t h = 1469598103934665603ull;
     h = mix(h, &b->mesh_key, sizeof b->mesh_key);
-        h = mix(h, &b->mesh_signature, sizeof b->mesh_signature);
-        h = mix(h, b->model.m, sizeof b->model.m);
-        h = mix(h, b->diffuse, sizeof b->diffuse);
-        h = mix(h, b->specular, sizeof b->specular);
-        h = mix(h, b->emissive, sizeof b->emissive);
-        h = mix(h, &b->ambient_intensity, sizeof b->ambient_intensity);
-        h = mix(h, &b->shininess, sizeof b->shininess);
+    h = mix(h, &b->mesh_signature, sizeof b->mesh_signature);
+    h = mix(h, b->model.m, sizeof b->model.m);
+    h = mix(h, b->diffuse, sizeof b->diffuse);
+    h = mix(h, b->specular, sizeof b->specular);
+    h = mix(h, b->emissive, sizeof b->emissive);
+    h = mix(h, &b->ambient_intensity, sizeof b->ambient_intensity);
+    h = mix(h, &b->shininess, sizeof b->shininess);
     h = mix(h, &b->transparency, sizeof b->transparency);
     return h;
 }
 
-uint64_t batch_signature(const BatchPart *parts, size_t n)
+uint64_t batch_signature(const uint64_t *part_signatures, size_t n)
 {
-    uint64_t h = 1469598103934665603ull;
-    for (size_t k = 0; k < n; k++)
-        h = mix_part(h, &parts[k]);
-    return h;
+    return mix(1469598103934665603ull ^ n, part_signatures, n * sizeof *part_signatures);
 }
-
-uint64_t batch_part_signature(const BatchPart *part) { return mix_part(1469598103934665603ull, part); }
 
 uint64_t batch_layout(const BatchPart *parts, size_t n)
 {

@@ -35,12 +35,13 @@ typedef struct {
     uint32_t index_count;
 } BatchData;
 
-/* A digest of everything the merged buffers depend on. */
-uint64_t batch_signature(const BatchPart *parts, size_t n);
-/* ... of one part, and of what the index list depends on: the parts'
- * meshes in order (two batches of one layout differ only in their parts'
- * vertices, which batch_write_part writes again in place). */
+/* A digest of everything one part's merged vertices depend on; of the
+ * whole batch, from its parts' (each part is hashed once a frame); and of
+ * what the index list depends on: the parts' meshes in order (two batches
+ * of one layout differ only in their parts' vertices, which
+ * batch_write_part writes again in place). */
 uint64_t batch_part_signature(const BatchPart *part);
+uint64_t batch_signature(const uint64_t *part_signatures, size_t n);
 uint64_t batch_layout(const BatchPart *parts, size_t n);
 bool batch_merge(const BatchPart *parts, size_t n, BatchData *out);
 /* The part's vertex_count vertices, BATCH_FLOATS each, as batch_merge

@@ -132,19 +132,20 @@ uint64_t cull_view_signature(const CullView *v)
     return h;
 }
 
-size_t cull_triangles(const CullView *v, const float *positions, uint32_t vertex_count, const uint32_t *indices,
-                      size_t index_count, uint32_t *out)
+size_t cull_triangles(const CullView *v, const float *positions, uint32_t first_vertex, uint32_t vertex_count,
+                      const uint32_t *indices, size_t index_count, uint32_t *out)
 {
     Projected *p = malloc((vertex_count ? vertex_count : 1) * sizeof *p);
     if (!p)
         return SIZE_MAX;
     for (uint32_t k = 0; k < vertex_count; k++)
-        project(v, positions + 3 * (size_t)k, &p[k]);
+        project(v, positions + 3 * ((size_t)first_vertex + k), &p[k]);
     size_t n = 0;
     for (size_t k = 0; k + 2 < index_count; k += 3) {
         const uint32_t *t = indices + k;
-        bool keep = t[0] >= vertex_count || t[1] >= vertex_count || t[2] >= vertex_count ||
-                    may_draw(v, &p[t[0]], &p[t[1]], &p[t[2]]);
+        /* unsigned: an index below first_vertex wraps past vertex_count */
+        uint32_t a = t[0] - first_vertex, b = t[1] - first_vertex, c = t[2] - first_vertex;
+        bool keep = a >= vertex_count || b >= vertex_count || c >= vertex_count || may_draw(v, &p[a], &p[b], &p[c]);
         if (keep) {
             memcpy(out + n, t, 3 * sizeof *t);
             n += 3;

@@ -34,9 +34,12 @@ uint64_t cull_view_signature(const CullView *v);
 
 /* Writes to out (room for index_count indices) the index triples of the
  * triangles that may produce a fragment, in their order; returns how many
- * indices it wrote, or SIZE_MAX when out of memory. Indices past
- * vertex_count keep their triangle (GL's to judge). */
-size_t cull_triangles(const CullView *v, const float *positions, uint32_t vertex_count, const uint32_t *indices,
-                      size_t index_count, uint32_t *out);
+ * indices it wrote, or SIZE_MAX when out of memory. The triangles use
+ * the vertex_count vertices from first_vertex (only those are
+ * projected); an index outside them keeps its triangle (GL's to judge).
+ * Each triangle is judged on its own, so culling a list in pieces keeps
+ * what culling it whole does. */
+size_t cull_triangles(const CullView *v, const float *positions, uint32_t first_vertex, uint32_t vertex_count,
+                      const uint32_t *indices, size_t index_count, uint32_t *out);
 
 #endif

@@ -8,8 +8,12 @@
 
 static void drop_culled(Culled *c)
 {
-    for (int k = 0; k < CULLED_VIEWS; k++)
+    for (int k = 0; k < CULLED_VIEWS; k++) {
         glDeleteBuffers(1, &c->views[k].ebo);
+        free(c->views[k].kept);
+        free(c->views[k].part_ends);
+        free(c->views[k].dirty);
+    }
 }
 
 static void drop_mesh(GpuMesh *m)
@@ -22,6 +26,7 @@ static void drop_mesh(GpuMesh *m)
     free(m->facts.cpu_positions);
     free(m->facts.cpu_normals);
     free(m->facts.cpu_indices);
+    free(m->cpu_texcoords);
 }
 
 static void drop_batch(GpuBatch *b)
@@ -32,6 +37,7 @@ static void drop_batch(GpuBatch *b)
     free(b->positions);
     free(b->indices);
     free(b->part_sigs);
+    free(b->ranges);
 }
 
 void gpu_geometry_init(GpuGeometry *g) { memset(g, 0, sizeof *g); }
@@ -132,8 +138,37 @@ bool gpu_geometry_end_frame(GpuGeometry *g)
     return !moved || index_rebuild(g);
 }
 
-/* Copies the mesh to the slot's GL buffers, and for triangles a CPU copy
- * (positions and indices for culling; normals too for batching). */
+/* The mesh's GL buffers, from its arrays (colors may be NULL). */
+static void upload_gl(GpuMesh *slot, const float *positions, const float *normals, const float *colors,
+                      const float *texcoords, uint32_t vertex_count, const uint32_t *indices, uint32_t index_count)
+{
+    glGenVertexArrays(1, &slot->vao);
+    glBindVertexArray(slot->vao);
+    glGenBuffers(5, slot->buffers);
+    const float *arrays[4] = { positions, normals, colors, texcoords };
+    const int widths[4] = { 3, 3, 3, 2 };
+    for (int a = 0; a < 4; a++) {
+        if (!arrays[a]) {
+            glDisableVertexAttribArray((GLuint)a);
+            continue;
+        }
+        glBindBuffer(GL_ARRAY_BUFFER, slot->buffers[a]);
+        glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(vertex_count * (size_t)widths[a] * sizeof(float)), arrays[a],
+                     GL_STATIC_DRAW);
+        glVertexAttribPointer((GLuint)a, widths[a], GL_FLOAT, GL_FALSE, 0, NULL);
+        glEnableVertexAttribArray((GLuint)a);
+    }
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, slot->buffers[4]);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(index_count * sizeof(uint32_t)), indices, GL_STATIC_DRAW);
+    glBindVertexArray(0);
+}
+
+/* The mesh's facts, and for triangles a CPU copy (positions and indices
+ * for culling; normals too for batching). A mesh that may be batched
+ * (small, triangles, no colours) goes to GL only when it is first drawn
+ * on its own (gpu_mesh_on_gpu): the 10,000 boxes of a batch would
+ * otherwise hold 10,000 vertex arrays and 50,000 buffers no draw reads
+ * (issue 15); its texture coordinates wait on the CPU till then. */
 static void upload(GpuMesh *slot, const Mesh *m)
 {
     MeshFacts *f = &slot->facts;
@@ -144,49 +179,49 @@ static void upload(GpuMesh *slot, const Mesh *m)
     f->has_normals = slot->has_normals = m->normals != NULL;
     memcpy(f->bbox_min, m->bbox_min, sizeof f->bbox_min);
     memcpy(f->bbox_max, m->bbox_max, sizeof f->bbox_max);
-    glGenVertexArrays(1, &slot->vao);
-    glBindVertexArray(slot->vao);
-    glGenBuffers(5, slot->buffers);
-    const float *arrays[4] = { m->positions, m->normals, m->colors, m->texcoords };
-    const int widths[4] = { 3, 3, 3, 2 };
-    for (int a = 0; a < 4; a++) {
-        if (!arrays[a]) {
-            glDisableVertexAttribArray((GLuint)a);
-            continue;
+    bool batchable = m->primitive == MESH_TRIANGLES && !m->colors && m->vertex_count <= BATCH_MAX_MESH_VERTICES;
+    if (m->primitive == MESH_TRIANGLES) {
+        size_t pv = (size_t)m->vertex_count * 3 * sizeof(float), pt = (size_t)m->vertex_count * 2 * sizeof(float);
+        f->cpu_positions = malloc(pv ? pv : 1);
+        f->cpu_normals = m->normals && batchable ? malloc(pv ? pv : 1) : NULL;
+        f->cpu_indices = malloc(m->index_count ? m->index_count * sizeof(uint32_t) : 1);
+        slot->cpu_texcoords = m->texcoords && batchable ? malloc(pt ? pt : 1) : NULL;
+        if (f->cpu_positions && f->cpu_indices && (!m->normals || !batchable || f->cpu_normals) &&
+            (!m->texcoords || !batchable || slot->cpu_texcoords)) {
+            if (pv) {
+                memcpy(f->cpu_positions, m->positions, pv);
+                if (f->cpu_normals)
+                    memcpy(f->cpu_normals, m->normals, pv);
+                if (slot->cpu_texcoords)
+                    memcpy(slot->cpu_texcoords, m->texcoords, pt);
+            }
+            if (m->index_count)
+                memcpy(f->cpu_indices, m->indices, m->index_count * sizeof(uint32_t));
+            f->cpu_vertices = m->vertex_count;
+        } else {
+            free(f->cpu_positions);
+            free(f->cpu_normals);
+            free(f->cpu_indices);
+            free(slot->cpu_texcoords);
+            f->cpu_positions = f->cpu_normals = slot->cpu_texcoords = NULL;
+            f->cpu_indices = NULL;
+            batchable = false;
         }
-        glBindBuffer(GL_ARRAY_BUFFER, slot->buffers[a]);
-        glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(m->vertex_count * (size_t)widths[a] * sizeof(float)),
-                     arrays[a], GL_STATIC_DRAW);
-        glVertexAttribPointer((GLuint)a, widths[a], GL_FLOAT, GL_FALSE, 0, NULL);
-        glEnableVertexAttribArray((GLuint)a);
     }
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, slot->buffers[4]);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(m->index_count * sizeof(uint32_t)), m->indices,
-                 GL_STATIC_DRAW);
-    glBindVertexArray(0);
-    if (m->primitive != MESH_TRIANGLES)
+    if (!batchable)
+        upload_gl(slot, m->positions, m->normals, m->colors, m->texcoords, m->vertex_count, m->indices,
+                  m->index_count);
+}
+
+void gpu_mesh_on_gpu(GpuMesh *gm)
+{
+    if (gm->vao || gm->failed)
         return;
-    bool batchable = !m->colors && m->vertex_count <= BATCH_MAX_MESH_VERTICES;
-    size_t pv = (size_t)m->vertex_count * 3 * sizeof(float);
-    f->cpu_positions = malloc(pv ? pv : 1);
-    f->cpu_normals = m->normals && batchable ? malloc(pv ? pv : 1) : NULL;
-    f->cpu_indices = malloc(m->index_count ? m->index_count * sizeof(uint32_t) : 1);
-    if (f->cpu_positions && f->cpu_indices && (!m->normals || !batchable || f->cpu_normals)) {
-        if (pv) {
-            memcpy(f->cpu_positions, m->positions, pv);
-            if (f->cpu_normals)
-                memcpy(f->cpu_normals, m->normals, pv);
-        }
-        if (m->index_count)
-            memcpy(f->cpu_indices, m->indices, m->index_count * sizeof(uint32_t));
-        f->cpu_vertices = m->vertex_count;
-    } else {
-        free(f->cpu_positions);
-        free(f->cpu_normals);
-        free(f->cpu_indices);
-        f->cpu_positions = f->cpu_normals = NULL;
-        f->cpu_indices = NULL;
-    }
+    const MeshFacts *f = &gm->facts;
+    upload_gl(gm, f->cpu_positions, f->cpu_normals, NULL, gm->cpu_texcoords, f->cpu_vertices, f->cpu_indices,
+              f->index_count);
+    free(gm->cpu_texcoords);
+    gm->cpu_texcoords = NULL;
 }
 
 size_t gpu_mesh_for(GpuGeometry *g, const Node *n, DiagList *diags, const char *file)
@@ -246,32 +281,26 @@ size_t gpu_mesh_for(GpuGeometry *g, const Node *n, DiagList *diags, const char *
  * neighbours, into the GPU buffer and the CPU positions (which culling
  * reads: its index lists are made again). False when out of memory (the
  * batch is as it was, and a new one is merged). */
-static bool batch_update(GpuBatch *b, const BatchPart *parts, size_t n)
+static bool batch_update(GpuBatch *b, const BatchPart *parts, const uint64_t *sigs, size_t n)
 {
-    uint64_t *sigs = malloc(n * sizeof *sigs);
-    if (!sigs)
-        return false;
     size_t vertices = 0;
     for (size_t k = 0; k < n; k++)
         vertices += parts[k].vertex_count;
-    if (!b->positions || vertices != b->vertex_count) {
-        free(sigs);
+    if (!b->positions || vertices != b->vertex_count)
         return false;
-    }
     float *run = NULL;
     size_t run_cap = 0;
     bool ok = true;
     glBindBuffer(GL_ARRAY_BUFFER, b->buffers[0]);
     size_t base = 0;
     for (size_t k = 0; k < n && ok;) {
-        sigs[k] = batch_part_signature(&parts[k]);
         if (sigs[k] == b->part_sigs[k]) {
             base += parts[k++].vertex_count;
             continue;
         }
         /* a run of changed parts from k, one upload */
         size_t end = k, count = 0;
-        while (end < n && (end == k || (sigs[end] = batch_part_signature(&parts[end])) != b->part_sigs[end]))
+        while (end < n && (end == k || sigs[end] != b->part_sigs[end]))
             count += parts[end++].vertex_count;
         size_t floats = count * BATCH_FLOATS;
         if (floats > run_cap) {
@@ -297,59 +326,83 @@ static bool batch_update(GpuBatch *b, const BatchPart *parts, size_t n)
     }
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     free(run);
+    /* the views culled before: the parts that moved are culled again */
+    for (int v = 0; v < CULLED_VIEWS; v++) {
+        CulledView *cv = &b->culled.views[v];
+        if (!ok || !cv->dirty) {
+            cv->valid = false;
+            continue;
+        }
+        for (size_t k = 0; k < n; k++)
+            if (sigs[k] != b->part_sigs[k])
+                cv->dirty[k] = cv->any_dirty = true;
+    }
     if (ok)
         memcpy(b->part_sigs, sigs, n * sizeof *sigs);
     else /* half written: it matches nothing now, and goes at the frame's end */
         b->signature = b->layout = 0;
-    for (int v = 0; v < CULLED_VIEWS; v++)
-        b->culled.views[v].valid = false;
-    free(sigs);
     return ok;
 }
 
 size_t gpu_batch_for(GpuGeometry *g, const Draw *draws, size_t n)
 {
     BatchPart *parts = malloc(n * sizeof *parts);
-    if (!parts)
+    uint64_t *sigs = malloc(n * sizeof *sigs);
+    if (!parts || !sigs) {
+        free(parts);
+        free(sigs);
         return NO_INDEX;
-    for (size_t k = 0; k < n; k++)
+    }
+    for (size_t k = 0; k < n; k++) {
         plan_batch_part(&draws[k], &parts[k]);
-    uint64_t sig = batch_signature(parts, n);
-    for (size_t k = 0; k < g->nbatches; k++)
-        if (g->batches[k].signature == sig && !g->batches[k].used) {
-            free(parts);
-            g->batches[k].used = true;
-            return k;
-        }
+        sigs[k] = batch_part_signature(&parts[k]);
+    }
+    uint64_t sig = batch_signature(sigs, n);
+    size_t found = NO_INDEX;
+    for (size_t k = 0; k < g->nbatches && found == NO_INDEX; k++)
+        if (g->batches[k].signature == sig && !g->batches[k].used)
+            found = k;
     /* the same shapes, some moved or recoloured: only their vertices are
      * written again (issue 15: a batch of 10,000 shapes of which 1,000
      * move is not merged anew every frame) */
     uint64_t shape = batch_layout(parts, n);
-    for (size_t k = 0; k < g->nbatches; k++)
+    for (size_t k = 0; k < g->nbatches && found == NO_INDEX; k++)
         if (g->batches[k].layout == shape && g->batches[k].nparts == n && !g->batches[k].used &&
-            batch_update(&g->batches[k], parts, n)) {
-            free(parts);
+            batch_update(&g->batches[k], parts, sigs, n)) {
             g->batches[k].signature = sig;
-            g->batches[k].used = true;
-            return k;
+            found = k;
         }
-    BatchData data;
-    if (!batch_merge(parts, n, &data) || !GROW(g->batches, g->batches_cap, g->nbatches + 1, 8)) {
+    BatchData data = { 0 };
+    if (found != NO_INDEX || !batch_merge(parts, n, &data) || !GROW(g->batches, g->batches_cap, g->nbatches + 1, 8)) {
+        if (found != NO_INDEX)
+            g->batches[found].used = true;
         batch_data_free(&data);
         free(parts);
-        return NO_INDEX;
+        free(sigs);
+        return found;
     }
     GpuBatch *b = &g->batches[g->nbatches++];
     memset(b, 0, sizeof *b);
     b->signature = sig;
     b->layout = shape;
     b->used = true;
-    b->part_sigs = malloc(n * sizeof *b->part_sigs);
-    if (b->part_sigs) {
-        b->nparts = n;
-        for (size_t k = 0; k < n; k++)
-            b->part_sigs[k] = batch_part_signature(&parts[k]);
+    b->part_sigs = sigs;
+    b->nparts = n;
+    /* the parts' ranges, when each holds whole triangles (else it is
+     * culled whole) */
+    b->ranges = malloc((n + 1) * sizeof *b->ranges);
+    BatchRange at = { 0, 0 };
+    for (size_t k = 0; k < n && b->ranges; k++) {
+        b->ranges[k] = at;
+        at.first_index += parts[k].index_count;
+        at.first_vertex += parts[k].vertex_count;
+        if (parts[k].index_count % 3) {
+            free(b->ranges);
+            b->ranges = NULL;
+        }
     }
+    if (b->ranges)
+        b->ranges[n] = at;
     b->index_count = (GLsizei)data.index_count;
     glGenVertexArrays(1, &b->vao);
     glBindVertexArray(b->vao);
@@ -397,7 +450,7 @@ void gpu_culled_indices(Culled *c, bool cull, const CullView *view, const float 
         k = (int)(c->next++ % CULLED_VIEWS);
         c->views[k].valid = false;
         uint32_t *kept = malloc((count ? (size_t)count : 1) * sizeof *kept);
-        size_t nk = kept ? cull_triangles(view, positions, vertex_count, indices, (size_t)count, kept) : SIZE_MAX;
+        size_t nk = kept ? cull_triangles(view, positions, 0, vertex_count, indices, (size_t)count, kept) : SIZE_MAX;
         if (nk != SIZE_MAX) {
             if (!c->views[k].ebo)
                 glGenBuffers(1, &c->views[k].ebo);
@@ -417,4 +470,94 @@ void gpu_culled_indices(Culled *c, bool cull, const CullView *view, const float 
         *n = c->views[k].count;
         *culled += (size_t)(count - *n) / 3;
     }
+}
+
+/* Culls the parts marked dirty in cv (all of them for a new view) and
+ * copies the others' kept indices, then uploads them. False when out of
+ * memory (cv is as it was). */
+static bool cull_batch_parts(const GpuBatch *b, const CullView *view, CulledView *cv)
+{
+    uint32_t *kept = malloc((b->index_count ? (size_t)b->index_count : 1) * sizeof *kept);
+    uint32_t *ends = malloc((b->nparts ? b->nparts : 1) * sizeof *ends);
+    if (!kept || !ends) {
+        free(kept);
+        free(ends);
+        return false;
+    }
+    size_t n = 0;
+    uint32_t old_start = 0;
+    for (size_t p = 0; p < b->nparts; p++) {
+        const BatchRange *r = &b->ranges[p], *next = &b->ranges[p + 1];
+        if (cv->dirty[p]) {
+            size_t got = cull_triangles(view, b->positions, r->first_vertex, next->first_vertex - r->first_vertex,
+                                        b->indices + r->first_index, next->first_index - r->first_index, kept + n);
+            if (got == SIZE_MAX) {
+                free(kept);
+                free(ends);
+                return false;
+            }
+            n += got;
+        } else {
+            uint32_t len = cv->part_ends[p] - old_start;
+            memcpy(kept + n, cv->kept + old_start, len * sizeof *kept);
+            n += len;
+        }
+        if (cv->part_ends) /* none yet: every part is dirty */
+            old_start = cv->part_ends[p];
+        ends[p] = (uint32_t)n;
+    }
+    if (!cv->ebo)
+        glGenBuffers(1, &cv->ebo);
+    /* not through GL_ELEMENT_ARRAY_BUFFER: that is the VAO's */
+    glBindBuffer(GL_COPY_WRITE_BUFFER, cv->ebo);
+    glBufferData(GL_COPY_WRITE_BUFFER, (GLsizeiptr)(n ? n : 1) * (GLsizeiptr)sizeof *kept, kept, GL_STREAM_DRAW);
+    glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
+    free(cv->kept);
+    free(cv->part_ends);
+    cv->kept = kept;
+    cv->part_ends = ends;
+    cv->count = (GLsizei)n;
+    memset(cv->dirty, 0, b->nparts);
+    cv->any_dirty = false;
+    return true;
+}
+
+void gpu_culled_batch_indices(GpuBatch *b, bool cull, const CullView *view, GLuint *ebo, GLsizei *n,
+                              size_t *culled)
+{
+    *ebo = b->buffers[1];
+    *n = b->index_count;
+    if (!b->ranges) {
+        gpu_culled_indices(&b->culled, cull, view, b->positions, b->vertex_count, b->indices, b->index_count, ebo,
+                           n, culled);
+        return;
+    }
+    if (!cull || !b->positions || !b->indices)
+        return;
+    Culled *c = &b->culled;
+    uint64_t sig = cull_view_signature(view);
+    int k = 0;
+    while (k < CULLED_VIEWS && !(c->views[k].valid && c->views[k].signature == sig))
+        k++;
+    if (k == CULLED_VIEWS) { /* a new view: every part culled */
+        k = (int)(c->next++ % CULLED_VIEWS);
+        CulledView *cv = &c->views[k];
+        cv->valid = false;
+        if (!cv->dirty)
+            cv->dirty = malloc(b->nparts ? b->nparts : 1);
+        if (!cv->dirty)
+            return;
+        memset(cv->dirty, 1, b->nparts);
+        cv->any_dirty = true;
+        cv->signature = sig;
+    }
+    CulledView *cv = &c->views[k];
+    if (cv->any_dirty) {
+        cv->valid = cull_batch_parts(b, view, cv);
+        if (!cv->valid)
+            return;
+    }
+    *ebo = cv->ebo;
+    *n = cv->count;
+    *culled += (size_t)(b->index_count - *n) / 3;
 }

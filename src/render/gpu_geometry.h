@@ -18,15 +18,22 @@
 
 /* The culled index buffers of a mesh or batch, one for each of the last
  * few views (a mesh USEd under several transforms has one each), kept
- * while the view is the same. */
+ * while the view is the same. A batch's view also keeps its indices on
+ * the CPU, where each part's end among them, and which parts moved since
+ * it was culled: only those are culled again (issue 15). */
 #define CULLED_VIEWS 4
 typedef struct {
-    struct {
-        GLuint ebo;
-        GLsizei count;
-        uint64_t signature;
-        bool valid;
-    } views[CULLED_VIEWS];
+    GLuint ebo;
+    GLsizei count;
+    uint64_t signature;
+    bool valid;
+    uint32_t *kept, *part_ends; /* batches only */
+    unsigned char *dirty;
+    bool any_dirty;
+} CulledView;
+
+typedef struct {
+    CulledView views[CULLED_VIEWS];
     unsigned next; /* the one to make next */
 } Culled;
 
@@ -37,15 +44,24 @@ typedef struct {
     bool failed;         /* it could not be built: kept so that it is not
                             tried every frame, only when the node changes */
     bool warned;         /* its failure was warned of: never again */
-    GLuint vao, buffers[5];
+    GLuint vao, buffers[5];  /* 0 until drawn on its own, for one that may
+                                be batched (gpu_mesh_on_gpu) */
+    float *cpu_texcoords;    /* such a one's, till then */
     bool has_normals;
     Culled culled;
 } GpuMesh;
+
+/* Where a batch's part begins among its indices and vertices. */
+typedef struct {
+    uint32_t first_index, first_vertex;
+} BatchRange;
 
 typedef struct {
     uint64_t signature;
     uint64_t layout;       /* batch_layout: its parts' meshes in order */
     uint64_t *part_sigs;   /* batch_part_signature of each part */
+    BatchRange *ranges;    /* nparts + 1 (the last: the totals); NULL when
+                              the batch is culled whole */
     size_t nparts;
     bool used;
     GLuint vao, buffers[2];
@@ -81,6 +97,10 @@ bool gpu_geometry_end_frame(GpuGeometry *g);
  * g->meshes only until the next mesh is made. */
 size_t gpu_mesh_for(GpuGeometry *g, const Node *n, DiagList *diags, const char *file);
 
+/* Puts a mesh that waited (one that may be batched) into GL buffers,
+ * from its CPU copies: before it is drawn on its own. */
+void gpu_mesh_on_gpu(GpuMesh *gm);
+
 /* The slot of the batch of draws[0 .. n), made again only when a part
  * changed; NO_INDEX when out of memory. */
 size_t gpu_batch_for(GpuGeometry *g, const Draw *draws, size_t n);
@@ -91,5 +111,9 @@ size_t gpu_batch_for(GpuGeometry *g, const Draw *draws, size_t n);
  * Adds the triangles culled to *culled. */
 void gpu_culled_indices(Culled *c, bool cull, const CullView *view, const float *positions, uint32_t vertex_count,
                         const uint32_t *indices, GLsizei count, GLuint *ebo, GLsizei *n, size_t *culled);
+/* The same for a batch (*ebo and *n: its whole index buffer unless
+ * culled), the parts moved since a view was culled culled again. */
+void gpu_culled_batch_indices(GpuBatch *b, bool cull, const CullView *view, GLuint *ebo, GLsizei *n,
+                              size_t *culled);
 
 #endif

@@ -217,11 +217,10 @@ static bool draw_drawable(Renderer *r, const Frame *f, const Draw *draws, const 
                       mirrored };
     if (batch) {
         mat4_identity(&view.model); /* world-space vertices */
-        GLuint ebo = batch->buffers[1];
+        GLuint ebo;
         GLsizei count;
-        gpu_culled_indices(&batch->culled, culls(r, batch->index_count), &view, batch->positions,
-                           batch->vertex_count, batch->indices, batch->index_count, &ebo, &count,
-                           &r->stats.triangles_culled);
+        gpu_culled_batch_indices(batch, culls(r, batch->index_count), &view, &ebo, &count,
+                                 &r->stats.triangles_culled);
         glBindVertexArray(batch->vao);
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo);
         if (count)
@@ -229,6 +228,7 @@ static bool draw_drawable(Renderer *r, const Frame *f, const Draw *draws, const 
         r->stats.triangles_drawn += (size_t)count / 3;
         return true;
     }
+    gpu_mesh_on_gpu(gm);
     GLuint ebo = gm->buffers[4];
     GLsizei count = (GLsizei)m->index_count;
     if (m->primitive == MESH_TRIANGLES)

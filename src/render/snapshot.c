@@ -37,6 +37,18 @@ bool snapshot_write(const SnapshotSink *sink, int index, double t, const unsigne
  * blocks. */
 static void to_rgb(const unsigned char *rgba, int w, int h, int ss, unsigned char *rgb)
 {
+    if (ss == 1) { /* the common case, a plain copy (the sums below give the same) */
+        for (int y = 0; y < h; y++) {
+            const unsigned char *src = rgba + (size_t)(h - 1 - y) * (size_t)w * 4;
+            unsigned char *dst = rgb + (size_t)y * (size_t)w * 3;
+            for (int x = 0; x < w; x++, src += 4, dst += 3) {
+                dst[0] = src[0];
+                dst[1] = src[1];
+                dst[2] = src[2];
+            }
+        }
+        return;
+    }
     int W = w * ss;
     unsigned n = (unsigned)(ss * ss);
     for (int y = 0; y < h; y++)
