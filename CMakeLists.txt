@@ -27,6 +27,11 @@ endif()
 
 find_package(ZLIB REQUIRED)
 
+# Shared libraries the programs open themselves (the image reader,
+# image_library.h) are found by the run path: the build folder here.
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+set(CMAKE_BUILD_RPATH ${CMAKE_BINARY_DIR})
+
 add_library(vrml_core STATIC
   src/core/alloc.c
   src/core/diag.c
@@ -112,13 +117,15 @@ add_executable(vrml src/app/main.c src/app/options.c src/app/trace_cmd.c)
 target_link_libraries(vrml PRIVATE vrml_nodes)
 
 # Rendering. The GL loader is generated at build time by glad (Debian's
-# python3-glad works offline); OSMesa gives the headless context; the
-# OpenImageIO shim writes PNGs. `vrml snap` runs the vrml-snap program
-# beside it, so check/trace/print never load OSMesa or OpenImageIO
-# (DESIGN 7: OIIO alone costs ~0.4 s of process start).
+# python3-glad works offline); OSMesa gives the headless context; libpng
+# writes PNGs and the OpenImageIO shim, opened when needed, reads image
+# files. `vrml snap` runs the vrml-snap program beside it, so
+# check/trace/print never load OSMesa (DESIGN 7: OIIO alone costs ~0.45 s
+# of process start, so no program links it).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 find_program(GLAD glad REQUIRED)
 set(GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
 add_custom_command(
@@ -135,11 +142,17 @@ enable_language(CXX)
 # SHA-256 (FIPS 180-4) for the pixel digests in snapshot logs; no deps.
 add_library(vrml_sha256 STATIC src/render/sha256.c)
 
-# The OpenImageIO shim (C API over C++17). Only vrml-snap links it.
-add_library(vrml_image STATIC src/render/image_io.cpp)
-set_target_properties(vrml_image PROPERTIES
-  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-target_link_libraries(vrml_image PRIVATE PkgConfig::OIIO)
+# The OpenImageIO shim (C API over C++17), a shared library no program
+# links: the image step opens it when a world first reads an image file
+# (image_library.h), so that snapshots of other worlds never load OIIO's
+# 260 libraries (issue 15). PNG snapshots are written through libpng.
+add_library(vrml_image_oiio SHARED src/render/image_io.cpp)
+set_target_properties(vrml_image_oiio PROPERTIES
+  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_libraries(vrml_image_oiio PRIVATE PkgConfig::OIIO)
+add_library(vrml_png STATIC src/render/png_write.c)
+target_link_libraries(vrml_png PRIVATE PkgConfig::PNG)
 
 # GL drawing: the renderer and what it draws with, the GL loader. It links
 # no OSMesa, OpenImageIO or SHA-256, so a windowed player can use it.
@@ -162,13 +175,17 @@ add_library(vrml_gl STATIC
   src/render/textures.c)
 target_link_libraries(vrml_gl PUBLIC vrml_nodes vrml_render_math vrml_glad)
 
-# Snapshots (PNG through OpenImageIO, SHA-256 digests) and image files for
-# textures, with whatever GL context the program has: none is linked here.
+# Snapshots (PNG through libpng, SHA-256 digests) and image files for
+# textures (OpenImageIO, opened when needed), with whatever GL context the
+# program has: none is linked here.
 add_library(vrml_snapshot STATIC
   src/render/headless.c
+  src/render/image_library.c
   src/render/snapshot.c
   src/render/snapshot_log.c)
-target_link_libraries(vrml_snapshot PUBLIC vrml_gl vrml_image vrml_sha256)
+target_link_libraries(vrml_snapshot PUBLIC vrml_gl vrml_png vrml_sha256 ${CMAKE_DL_LIBS})
+# the image reader is built with the programs that open it
+add_dependencies(vrml_snapshot vrml_image_oiio)
 
 # Headless: the OSMesa context, and snapshots read straight from it.
 add_library(vrml_headless STATIC

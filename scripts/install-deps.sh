@@ -9,7 +9,7 @@ packages=(
   clang-14 llvm-14                # libFuzzer and sanitizers
   libcurl4-openssl-dev            # URL loading
   libosmesa6-dev libglfw3-dev python3-glad  # rendering: headless and window
-  libopenimageio-dev              # image files
+  libopenimageio-dev libpng-dev   # image files read; PNG snapshots written
   duktape-dev                     # ECMAScript for Script nodes (built from its source)
   libfreetype-dev fontconfig fonts-dejavu-core  # Text
   xvfb xdotool                    # window tests (a display; the player driven by input)

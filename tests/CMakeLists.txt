@@ -62,7 +62,7 @@ add_executable(test_sha256 test_sha256.c)
 target_link_libraries(test_sha256 PRIVATE vrml_sha256 PkgConfig::CMOCKA)
 add_test(NAME test_sha256 COMMAND test_sha256)
 add_executable(test_image_io test_image_io.c)
-target_link_libraries(test_image_io PRIVATE vrml_image PkgConfig::CMOCKA ZLIB::ZLIB)
+target_link_libraries(test_image_io PRIVATE vrml_png vrml_image_oiio PkgConfig::CMOCKA ZLIB::ZLIB)
 add_test(NAME test_image_io COMMAND test_image_io)
 
 # Render tests (OSMesa, headless). Mesa's own leaks are suppressed for
@@ -84,6 +84,9 @@ add_test(NAME snap_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_d
          $<TARGET_FILE:vrml-snap> ${PROJECT_SOURCE_DIR}/worlds/animated_lights.wrl)
 add_test(NAME snap_out_folders COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_out_folders.sh
          $<TARGET_FILE:vrml-snap> ${PROJECT_SOURCE_DIR}/worlds/animated_lights.wrl)
+# vrml-snap does not link OpenImageIO (issue 15: it is opened when a
+# world first reads an image file)
+add_test(NAME snap_links_no_oiio COMMAND sh -c "! ldd \"$0\" | grep -i openimageio" $<TARGET_FILE:vrml-snap>)
 add_test(NAME snap_fields COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_fields.sh $<TARGET_FILE:vrml-snap>)
 # a world a Script animates, Math.random included (issue 9)
 add_test(NAME snap_determinism_script COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_determinism.sh

@@ -357,6 +357,36 @@ static void test_image_texture(void **state)
     rmdir(dir);
 }
 
+/* Image files are read through OpenImageIO, opened at the first one
+ * (image_library.h): when it cannot be opened, each ImageTexture is
+ * warned of with the reason and drawn untextured; nothing else fails. */
+static void test_image_reader_missing_warns(void **state)
+{
+    Gpu *g = *state;
+    ImageLibrary saved = g->h.library;
+    image_library_init(&g->h.library, "libvrml_no_such_reader.so");
+    Parsed p;
+    parse_scene(g, &p, "#VRML V2.0 utf8\nViewpoint { position 0 0 3 }\nNavigationInfo { headlight FALSE }\n"
+                    "Shape { appearance Appearance { material Material { emissiveColor 0 1 0 }\n"
+                    "  texture ImageTexture { url \"any.png\" } }\n"
+                    "  geometry IndexedFaceSet { coord Coordinate { point [ -1 -1 0, 1 -1 0, 1 1 0, -1 1 0 ] }\n"
+                    "    coordIndex [ 0 1 2 3 ] } }\n");
+    DiagList *d = &g->diags;
+    diag_free(d);
+    const unsigned char *px = draw_scene(g, p.scene) + ((size_t)(H / 2) * W + W / 2) * 4;
+    DiagList warnings = *d;
+    diag_init(d);
+    diag_print(&warnings, stdout);
+    assert_int_equal(warnings.count, 1);
+    assert_int_equal(warnings.items[0].line, 5);
+    assert_non_null(strstr(warnings.items[0].message, "cannot load the image reader libvrml_no_such_reader.so"));
+    assert_true(px[0] < 3 && px[1] > 252 && px[2] < 3); /* the emissive green, untextured */
+    diag_free(&warnings);
+    parsed_free(&p);
+    image_library_free(&g->h.library);
+    g->h.library = saved;
+}
+
 /* A new scene drawn with the renderer that drew a freed one: its nodes
  * may sit at the freed nodes' addresses, with the same ids and change
  * counts, but the caches are keyed by node_key (the scene's serial too),
@@ -412,6 +442,7 @@ int main(void)
         cmocka_unit_test(test_unreadable_texture_warns),
         cmocka_unit_test(test_texture_changes),
         cmocka_unit_test(test_new_scene_at_old_addresses),
+        cmocka_unit_test(test_image_reader_missing_warns),
     };
     return run_both_ways(tests);
 }

@@ -1,7 +1,6 @@
 /* Merging shapes into one world-space buffer. */
 #include "batch.h"
 
-#include <stdlib.h>
 #include <string.h>
 
 /* Eight bytes a step: the signature covers every part every frame. */
@@ -81,37 +80,26 @@ void batch_write_part(const BatchPart *b, float *out)
     }
 }
 
-bool batch_merge(const BatchPart *parts, size_t n, BatchData *out)
+bool batch_size(const BatchPart *parts, size_t n, uint32_t *vertices, uint32_t *indices)
 {
-    memset(out, 0, sizeof *out);
-    size_t vertices = 0, indices = 0;
+    size_t nv = 0, ni = 0;
     for (size_t k = 0; k < n; k++) {
-        vertices += parts[k].vertex_count;
-        indices += parts[k].index_count;
+        nv += parts[k].vertex_count;
+        ni += parts[k].index_count;
     }
-    if (vertices > UINT32_MAX || indices > UINT32_MAX)
-        return false;
-    out->vertices = malloc((vertices ? vertices : 1) * BATCH_FLOATS * sizeof(float));
-    out->indices = malloc((indices ? indices : 1) * sizeof(uint32_t));
-    if (!out->vertices || !out->indices) {
-        batch_data_free(out);
-        return false;
-    }
-    uint32_t base = 0;
-    for (size_t k = 0; k < n; k++) {
-        const BatchPart *b = &parts[k];
-        batch_write_part(b, out->vertices + (size_t)base * BATCH_FLOATS);
-        for (uint32_t i = 0; i < b->index_count; i++)
-            out->indices[out->index_count++] = base + b->indices[i];
-        base += b->vertex_count;
-    }
-    out->vertex_count = base;
-    return true;
+    *vertices = (uint32_t)nv;
+    *indices = (uint32_t)ni;
+    return nv <= UINT32_MAX && ni <= UINT32_MAX;
 }
 
-void batch_data_free(BatchData *b)
+void batch_merge(const BatchPart *parts, size_t n, float *vertices, uint32_t *indices)
 {
-    free(b->vertices);
-    free(b->indices);
-    memset(b, 0, sizeof *b);
+    uint32_t base = 0, at = 0;
+    for (size_t k = 0; k < n; k++) {
+        const BatchPart *b = &parts[k];
+        batch_write_part(b, vertices + (size_t)base * BATCH_FLOATS);
+        for (uint32_t i = 0; i < b->index_count; i++)
+            indices[at++] = base + b->indices[i];
+        base += b->vertex_count;
+    }
 }

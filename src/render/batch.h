@@ -28,13 +28,6 @@ typedef struct {
     float ambient_intensity, shininess, transparency;
 } BatchPart;
 
-typedef struct {
-    float *vertices;   /* BATCH_FLOATS a vertex */
-    uint32_t vertex_count;
-    uint32_t *indices;
-    uint32_t index_count;
-} BatchData;
-
 /* A digest of everything one part's merged vertices depend on; of the
  * whole batch, from its parts' (each part is hashed once a frame); and of
  * what the index list depends on: the parts' meshes in order (two batches
@@ -43,10 +36,13 @@ typedef struct {
 uint64_t batch_part_signature(const BatchPart *part);
 uint64_t batch_signature(const uint64_t *part_signatures, size_t n);
 uint64_t batch_layout(const BatchPart *parts, size_t n);
-bool batch_merge(const BatchPart *parts, size_t n, BatchData *out);
+/* The merged batch's vertices and indices; false past 32 bits. */
+bool batch_size(const BatchPart *parts, size_t n, uint32_t *vertices, uint32_t *indices);
+/* Writes the merged vertices (BATCH_FLOATS each, world space) and
+ * indices into arrays of batch_size's sizes. */
+void batch_merge(const BatchPart *parts, size_t n, float *vertices, uint32_t *indices);
 /* The part's vertex_count vertices, BATCH_FLOATS each, as batch_merge
  * writes them. */
 void batch_write_part(const BatchPart *part, float *out);
-void batch_data_free(BatchData *b);
 
 #endif

@@ -372,11 +372,13 @@ size_t gpu_batch_for(GpuGeometry *g, const Draw *draws, size_t n)
             g->batches[k].signature = sig;
             found = k;
         }
-    BatchData data = { 0 };
-    if (found != NO_INDEX || !batch_merge(parts, n, &data) || !GROW(g->batches, g->batches_cap, g->nbatches + 1, 8)) {
+    uint32_t nv = 0, ni = 0;
+    uint32_t *indices = found == NO_INDEX && batch_size(parts, n, &nv, &ni) && nv ? malloc(ni * sizeof *indices + 1)
+                                                                                    : NULL;
+    if (found != NO_INDEX || !indices || !GROW(g->batches, g->batches_cap, g->nbatches + 1, 8)) {
         if (found != NO_INDEX)
             g->batches[found].used = true;
-        batch_data_free(&data);
+        free(indices);
         free(parts);
         free(sigs);
         return found;
@@ -403,13 +405,31 @@ size_t gpu_batch_for(GpuGeometry *g, const Draw *draws, size_t n)
     }
     if (b->ranges)
         b->ranges[n] = at;
-    b->index_count = (GLsizei)data.index_count;
+    b->index_count = (GLsizei)ni;
     glGenVertexArrays(1, &b->vao);
     glBindVertexArray(b->vao);
     glGenBuffers(2, b->buffers);
     glBindBuffer(GL_ARRAY_BUFFER, b->buffers[0]);
-    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)((size_t)data.vertex_count * BATCH_FLOATS * sizeof(float)),
-                 data.vertices, GL_STATIC_DRAW);
+    GLsizeiptr bytes = (GLsizeiptr)((size_t)nv * BATCH_FLOATS * sizeof(float));
+    glBufferData(GL_ARRAY_BUFFER, bytes, NULL, GL_STATIC_DRAW);
+    /* merged straight into GL's memory: no second copy of the vertices
+     * (17 MB for 10,000 boxes) */
+    float *vertices = glMapBufferRange(GL_ARRAY_BUFFER, 0, bytes, GL_MAP_READ_BIT | GL_MAP_WRITE_BIT);
+    if (!vertices) { /* GL has no memory for it: the shapes draw on their own */
+        glBindVertexArray(0);
+        glBindBuffer(GL_ARRAY_BUFFER, 0);
+        drop_batch(b);
+        g->nbatches--;
+        free(indices);
+        free(parts);
+        return NO_INDEX;
+    }
+    batch_merge(parts, n, vertices, indices);
+    /* the positions and indices stay for culling (none: it draws all) */
+    b->positions = malloc((size_t)nv * 3 * sizeof(float));
+    for (uint32_t v = 0; b->positions && v < nv; v++)
+        memcpy(b->positions + 3 * (size_t)v, vertices + (size_t)v * BATCH_FLOATS, 3 * sizeof(float));
+    glUnmapBuffer(GL_ARRAY_BUFFER);
     static const struct { GLuint attr; int width, offset; } layout[] = {
         { 0, 3, 0 }, { 1, 3, 3 }, { 4, 3, 6 }, { 5, 3, 9 }, { 6, 3, 12 }, { 7, 3, 15 },
     };
@@ -419,19 +439,15 @@ size_t gpu_batch_for(GpuGeometry *g, const Draw *draws, size_t n)
         glEnableVertexAttribArray(layout[k].attr);
     }
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b->buffers[1]);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(data.index_count * sizeof(uint32_t)), data.indices,
-                 GL_STATIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(ni * sizeof(uint32_t)), indices, GL_STATIC_DRAW);
     glBindVertexArray(0);
-    /* the positions and indices stay for culling (none: it draws all) */
-    b->positions = malloc((data.vertex_count ? data.vertex_count : 1) * 3 * sizeof(float));
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
     if (b->positions) {
-        for (uint32_t v = 0; v < data.vertex_count; v++)
-            memcpy(b->positions + 3 * (size_t)v, data.vertices + (size_t)v * BATCH_FLOATS, 3 * sizeof(float));
-        b->indices = data.indices;
-        b->vertex_count = data.vertex_count;
-        data.indices = NULL;
+        b->indices = indices;
+        b->vertex_count = nv;
+    } else {
+        free(indices);
     }
-    batch_data_free(&data);
     free(parts);
     return g->nbatches - 1;
 }

@@ -1,18 +1,13 @@
 /* The headless library's renderer and image step (headless.h). */
 #include "headless.h"
 
-#include "image_io.h"
-
 #include <string.h>
 
 static bool read_image(void *user, const char *path, unsigned char **pixels, int *w, int *h, int *channels,
                        char *why, size_t whyn)
 {
-    (void)user;
-    return image_read_u8(path, pixels, w, h, channels, why, whyn);
+    return image_library_read(user, path, pixels, w, h, channels, why, whyn);
 }
-
-static const ImageReader image_files = { read_image, NULL };
 
 bool headless_init(Headless *h, const Loader *loader, DiagList *diags)
 {
@@ -20,7 +15,9 @@ bool headless_init(Headless *h, const Loader *loader, DiagList *diags)
     h->renderer = renderer_new(diags);
     if (!h->renderer)
         return false;
-    texture_images_init(&h->images, loader, &image_files);
+    image_library_init(&h->library, IMAGE_LIBRARY_NAME);
+    ImageReader files = { read_image, &h->library };
+    texture_images_init(&h->images, loader, &files);
     renderer_set_images(h->renderer, &h->images);
     return true;
 }
@@ -29,6 +26,7 @@ void headless_free(Headless *h)
 {
     renderer_free(h->renderer);
     texture_images_free(&h->images);
+    image_library_free(&h->library);
     memset(h, 0, sizeof *h);
 }
 

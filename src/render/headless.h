@@ -1,6 +1,6 @@
 /* What draws a world's frames, with any GL context: the renderer and the
  * image step before each draw (texture_images.h), which reads image files
- * through OpenImageIO (image_io.h). It lives in vrml_snapshot, with the
+ * through OpenImageIO, loaded on first use (image_library.h). It lives in vrml_snapshot, with the
  * snapshots (snapshot.h), beside the GL drawing library (vrml_gl), which
  * links no image library and does no file work. vrml_snapshot links no
  * context either: vrml_headless adds the OSMesa one (context.h) for snap
@@ -9,11 +9,13 @@
 #ifndef VRML_HEADLESS_H
 #define VRML_HEADLESS_H
 
+#include "image_library.h"
 #include "renderer.h"
 
 typedef struct {
     Renderer *renderer;
     TextureImages images;
+    ImageLibrary library;
 } Headless;
 
 /* A renderer (a GL context must be current) and its image step, which

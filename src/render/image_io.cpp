@@ -46,49 +46,6 @@ std::string or_default(const std::string &raw, const char *fallback) {
     return msg.empty() ? std::string(fallback) : msg;
 }
 
-bool write_png(const char *path, const unsigned char *rgb, int width, int height,
-               std::string &msg) {
-    if (!path || !*path) {
-        msg = "no output path";
-        return false;
-    }
-    if (!rgb) {
-        msg = "no pixels";
-        return false;
-    }
-    if (width <= 0 || height <= 0) {
-        msg = "bad image size " + std::to_string(width) + "x" + std::to_string(height);
-        return false;
-    }
-    // Ask for the PNG writer by format name, so that the path's extension
-    // does not choose the format.
-    auto out = OIIO::ImageOutput::create("png");
-    if (!out) {
-        msg = "no PNG writer: " + or_default(take_global_error(), "unknown error");
-        return false;
-    }
-    OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
-    spec.attribute("png:compressionLevel", 1);
-    // Everything else left unset: no colour space (so no gAMA/sRGB/iCCP
-    // chunk), no resolution (no pHYs), no text chunks, no DateTime.
-    std::string p(path);
-    if (!out->open(p, spec)) {
-        msg = std::string("cannot write ") + path + ": " +
-              or_default(out->geterror(), "open failed");
-        return false;
-    }
-    bool ok = out->write_image(OIIO::TypeDesc::UINT8, rgb);
-    std::string werr = ok ? std::string() : out->geterror();
-    bool closed = out->close();
-    std::string cerr = closed ? std::string() : out->geterror();
-    if (!ok || !closed) {
-        msg = std::string("cannot write ") + path + ": " +
-              or_default(!ok ? werr : cerr, "write failed");
-        return false;
-    }
-    return true;
-}
-
 bool read_u8(const char *path, unsigned char **pixels, int *w, int *h, int *channels,
              std::string &msg) {
     if (!path || !*path) {
@@ -154,30 +111,8 @@ bool read_u8(const char *path, unsigned char **pixels, int *w, int *h, int *chan
 
 }  // namespace
 
-extern "C" bool image_write_png_rgb8(const char *path, const unsigned char *rgb, int width,
-                                     int height, char *err, size_t errn) {
-    std::string msg;
-    bool ok = false;
-    try {
-        ok = write_png(path, rgb, width, height, msg);
-    } catch (const std::exception &e) {
-        msg = std::string("image write: exception: ") + e.what();
-        ok = false;
-    } catch (...) {
-        msg = "image write: unknown exception";
-        ok = false;
-    }
-    if (!ok) {
-        try {
-            (void)OIIO::geterror();
-        } catch (...) {
-        }
-        set_err(err, errn, msg);
-    }
-    return ok;
-}
-
-extern "C" bool image_read_u8(const char *path, unsigned char **pixels, int *w, int *h,
+// The one symbol the library exports (image_library.c opens it).
+extern "C" __attribute__((visibility("default"))) bool image_read_u8(const char *path, unsigned char **pixels, int *w, int *h,
                               int *channels, char *err, size_t errn) {
     if (!pixels || !w || !h || !channels) {
         set_err(err, errn, "image read: NULL output argument");

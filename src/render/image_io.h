@@ -1,10 +1,12 @@
-/* Image files through OpenImageIO, behind a C API.
+/* Image files: PNG snapshots written through libpng (png_write.c, in
+ * the static vrml_png), image files read through OpenImageIO
+ * (image_io.cpp, the shared library vrml_image_oiio).
  *
  * OpenImageIO is C++ only; image_io.cpp is an extern "C" shim that catches
- * every exception and reports it as an error string. Linking it costs
- * ~0.4 s of process start (OIIO pulls ~260 shared libraries), so it lives
- * in its own library (vrml_image) that only the commands that write or
- * read images link (DESIGN 7).
+ * every exception and reports it as an error string. Loading it costs
+ * ~0.45 s of process start and ~120 MB (OIIO pulls ~260 shared
+ * libraries), so no program links it: the image step loads it when a
+ * world first reads an image file (image_library.h; issue 15, DESIGN 7).
  *
  * Errors: each function returns false and, when err is not NULL and errn
  * is not 0, writes a NUL-terminated message (truncated to errn bytes). */
@@ -19,10 +21,12 @@ extern "C" {
 #endif
 
 /* Writes 8-bit RGB pixels (width*height*3 bytes, rows top to bottom, no
- * padding) as a PNG file at zlib compression level 1, whatever the path's
- * extension. No gamma or colour-space conversion, and no chunk that varies
- * between runs (no time stamp, no software name): the same pixels give
- * the same file bytes. The file is written in place (not atomically). */
+ * padding) as a PNG file at zlib compression level 1 with libpng's default
+ * filters, whatever the path's extension: the bytes OpenImageIO 2.4 wrote
+ * (an oFFs chunk of 0 0 pixels included). No gamma or colour-space
+ * conversion, and no chunk that varies between runs (no time stamp, no
+ * software name): the same pixels give the same file bytes. The file is
+ * written in place (not atomically). */
 bool image_write_png_rgb8(const char *path, const unsigned char *rgb,
                           int width, int height, char *err, size_t errn);
 
