@@ -186,6 +186,7 @@ add_library(vrml_snapshot STATIC
 target_link_libraries(vrml_snapshot PUBLIC vrml_gl vrml_png vrml_sha256 ${CMAKE_DL_LIBS})
 # the image reader is built with the programs that open it
 add_dependencies(vrml_snapshot vrml_image_oiio)
+target_compile_definitions(vrml_snapshot PRIVATE VRML_IMAGE_LIBRARY_DIR="${CMAKE_BINARY_DIR}")
 
 # Headless: the OSMesa context, and snapshots read straight from it.
 add_library(vrml_headless STATIC

@@ -20,22 +20,44 @@ void image_library_free(ImageLibrary *l)
     memset(l, 0, sizeof *l);
 }
 
+#define OPEN_FLAGS (RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE)
+
+/* The library by its name, else from the folder it was built in; why:
+ * the reason the name gave. */
+static void *open_by_name(const char *name, char *why, size_t whyn)
+{
+    void *handle = dlopen(name, OPEN_FLAGS);
+    if (handle)
+        return handle;
+    const char *e = dlerror();
+    snprintf(why, whyn, "%s", e ? e : "dlopen failed");
+#ifdef VRML_IMAGE_LIBRARY_DIR
+    if (!strchr(name, '/')) {
+        char path[4096];
+        snprintf(path, sizeof path, "%s/%s", VRML_IMAGE_LIBRARY_DIR, name);
+        handle = dlopen(path, OPEN_FLAGS);
+    }
+#endif
+    return handle;
+}
+
 static bool open_library(ImageLibrary *l)
 {
     if (l->read)
         return true;
     if (l->failed)
         return false;
-    l->handle = dlopen(l->name, RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
+    char why[400];
+    l->handle = open_by_name(l->name, why, sizeof why);
     if (l->handle) {
         /* POSIX: a function's address through a data pointer */
         void *sym = dlsym(l->handle, "image_read_u8");
         memcpy(&l->read, &sym, sizeof l->read);
+        if (!l->read)
+            snprintf(why, sizeof why, "no image_read_u8 in it");
     }
     if (!l->read) {
-        const char *e = dlerror();
-        snprintf(l->why, sizeof l->why, "cannot load the image reader %s: %s", l->name,
-                 e ? e : "no image_read_u8 in it");
+        snprintf(l->why, sizeof l->why, "cannot load the image reader %s: %s", l->name, why);
         l->failed = true;
         if (l->handle)
             dlclose(l->handle);

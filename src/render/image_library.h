@@ -1,8 +1,9 @@
 /* OpenImageIO, loaded when a world first reads an image file: the shared
  * library vrml_image_oiio (image_io.cpp) is opened then, so that a
  * process drawing worlds without textures never pays its ~0.45 s and
- * ~120 MB (issue 15). It is found by the program's run path (the build
- * folder, or lib/ beside an installed program's bin/). */
+ * ~120 MB (issue 15). It is found by the program's run path, else in the
+ * folder it was built in (VRML_IMAGE_LIBRARY_DIR: the sanitizers' dlopen
+ * does not search the program's run path). */
 #ifndef VRML_IMAGE_LIBRARY_H
 #define VRML_IMAGE_LIBRARY_H
 
