@@ -1,9 +1,11 @@
 /* The image reader, opened on first use (image_library.h). */
+#define _POSIX_C_SOURCE 200809L /* readlink */
 #include "image_library.h"
 
 #include <dlfcn.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 void image_library_init(ImageLibrary *l, const char *name)
 {
@@ -22,8 +24,8 @@ void image_library_free(ImageLibrary *l)
 
 #define OPEN_FLAGS (RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE)
 
-/* The library by its name, else from the folder it was built in; why:
- * the reason the name gave. */
+/* The library by its name, else in the folders image_library.h lists;
+ * why: the reason the name gave. */
 static void *open_by_name(const char *name, char *why, size_t whyn)
 {
     void *handle = dlopen(name, OPEN_FLAGS);
@@ -31,12 +33,23 @@ static void *open_by_name(const char *name, char *why, size_t whyn)
         return handle;
     const char *e = dlerror();
     snprintf(why, whyn, "%s", e ? e : "dlopen failed");
-#ifdef VRML_IMAGE_LIBRARY_DIR
-    if (!strchr(name, '/')) {
-        char path[4096];
-        snprintf(path, sizeof path, "%s/%s", VRML_IMAGE_LIBRARY_DIR, name);
-        handle = dlopen(path, OPEN_FLAGS);
+    if (strchr(name, '/'))
+        return NULL;
+    char program[2048], path[4096];
+    ssize_t n = readlink("/proc/self/exe", program, sizeof program - 1);
+    char *slash = n > 0 ? (program[n] = '\0', strrchr(program, '/')) : NULL;
+    if (slash) {
+        *slash = '\0';
+        snprintf(path, sizeof path, "%s/%s", program, name);
+        if ((handle = dlopen(path, OPEN_FLAGS)))
+            return handle;
+        snprintf(path, sizeof path, "%s/../lib/%s", program, name);
+        if ((handle = dlopen(path, OPEN_FLAGS)))
+            return handle;
     }
+#ifdef VRML_IMAGE_LIBRARY_DIR
+    snprintf(path, sizeof path, "%s/%s", VRML_IMAGE_LIBRARY_DIR, name);
+    handle = dlopen(path, OPEN_FLAGS);
 #endif
     return handle;
 }

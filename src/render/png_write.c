@@ -72,8 +72,11 @@ bool image_write_png_rgb8(const char *path, const unsigned char *rgb, int width,
         png_write_row(png, rgb + (size_t)y * (size_t)width * 3);
     png_write_end(png, info);
     png_destroy_write_struct(&png, &info);
-    bool ok = !ferror(out);
-    if (fclose(out) != 0 || !ok)
+    if (ferror(out)) {
+        fclose(out);
+        return fail(err, errn, path, "write error");
+    }
+    if (fclose(out) != 0)
         return fail(err, errn, path, strerror(errno));
     return true;
 }

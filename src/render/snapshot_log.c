@@ -191,8 +191,10 @@ static void put_fields(SnapshotLog *log, World *w, const Scene *s)
         }
     }
     if (log->changed_only) {
-        if (log->texts[cur].failed)
+        if (log->texts[cur].failed || log->value.failed)
             out->failed = true;
+        if (out->failed) /* texts may be missing: the next line lists every field */
+            log->nlogged[cur] = 0;
         log->previous = cur;
     }
 }
