@@ -344,8 +344,8 @@ static bool batch_update(GpuBatch *b, const BatchPart *parts, const uint64_t *si
     return ok;
 }
 
-/* The batch being made cannot be: it goes, and its shapes draw on their
- * own. */
+/* The batch being made cannot be (no memory): it goes, and its shapes
+ * draw on their own. */
 static size_t abandon_last_batch(GpuGeometry *g, uint32_t *indices, BatchPart *parts)
 {
     glBindVertexArray(0);
@@ -422,20 +422,19 @@ size_t gpu_batch_for(GpuGeometry *g, const Draw *draws, size_t n)
     glBindVertexArray(b->vao);
     glGenBuffers(2, b->buffers);
     glBindBuffer(GL_ARRAY_BUFFER, b->buffers[0]);
-    GLsizeiptr bytes = (GLsizeiptr)((size_t)nv * BATCH_FLOATS * sizeof(float));
-    glBufferData(GL_ARRAY_BUFFER, bytes, NULL, GL_STATIC_DRAW);
-    /* merged straight into GL's memory: no second copy of the vertices
-     * (17 MB for 10,000 boxes) */
-    float *vertices = glMapBufferRange(GL_ARRAY_BUFFER, 0, bytes, GL_MAP_READ_BIT | GL_MAP_WRITE_BIT);
-    if (!vertices) /* GL has no memory for it: the shapes draw on their own */
+    /* (merging into a mapped buffer instead costs llvmpipe 2x on every
+     * later glBufferSubData of it: measured, issue 15) */
+    size_t bytes = (size_t)nv * BATCH_FLOATS * sizeof(float);
+    float *vertices = malloc(bytes);
+    if (!vertices)
         return abandon_last_batch(g, indices, parts);
     batch_merge(parts, n, vertices, indices);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)bytes, vertices, GL_STATIC_DRAW);
     /* the positions and indices stay for culling (none: it draws all) */
     b->positions = malloc((size_t)nv * 3 * sizeof(float));
     for (uint32_t v = 0; b->positions && v < nv; v++)
         memcpy(b->positions + 3 * (size_t)v, vertices + (size_t)v * BATCH_FLOATS, 3 * sizeof(float));
-    if (!glUnmapBuffer(GL_ARRAY_BUFFER)) /* its contents were lost */
-        return abandon_last_batch(g, indices, parts);
+    free(vertices);
     static const struct { GLuint attr; int width, offset; } layout[] = {
         { 0, 3, 0 }, { 1, 3, 3 }, { 4, 3, 6 }, { 5, 3, 9 }, { 6, 3, 12 }, { 7, 3, 15 },
     };
