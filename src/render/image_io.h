@@ -21,12 +21,12 @@ extern "C" {
 #endif
 
 /* Writes 8-bit RGB pixels (width*height*3 bytes, rows top to bottom, no
- * padding) as a PNG file at zlib compression level 1 with libpng's default
- * filters, whatever the path's extension: the bytes OpenImageIO 2.4 wrote
- * (an oFFs chunk of 0 0 pixels included). No gamma or colour-space
- * conversion, and no chunk that varies between runs (no time stamp, no
- * software name): the same pixels give the same file bytes. The file is
- * written in place (not atomically). */
+ * padding) as a PNG file at zlib compression level 1, every row filtered
+ * Up, whatever the path's extension, with an oFFs chunk of 0 0 pixels as
+ * OpenImageIO 2.4 wrote. No gamma or colour-space conversion, and no
+ * chunk that varies between runs (no time stamp, no software name): the
+ * same pixels give the same file bytes. The file is written in place (not
+ * atomically). */
 bool image_write_png_rgb8(const char *path, const unsigned char *rgb,
                           int width, int height, char *err, size_t errn);
 

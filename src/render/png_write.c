@@ -64,6 +64,9 @@ bool image_write_png_rgb8(const char *path, const unsigned char *rgb, int width,
     }
     png_init_io(png, out);
     png_set_compression_level(png, 1);
+    /* one filter, Up: half the time of libpng's per-row choice among all
+     * five, and as small on rendered frames (issue 15) */
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
     png_set_IHDR(png, info, (png_uint_32)width, (png_uint_32)height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_set_oFFs(png, info, 0, 0, PNG_OFFSET_PIXEL); /* as OpenImageIO wrote it */
