@@ -140,7 +140,7 @@ target_compile_options(vrml_glad PRIVATE -w)
 enable_language(CXX)
 
 # SHA-256 (FIPS 180-4) for the pixel digests in snapshot logs; no deps.
-add_library(vrml_sha256 STATIC src/render/sha256.c)
+add_library(vrml_sha256 STATIC src/render/sha256.c src/render/sha256_x86.c)
 
 # The OpenImageIO shim (C API over C++17), a shared library no program
 # links: the image step opens it when a world first reads an image file

@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "../src/render/sha256.h"
+#include "../src/render/sha256_x86.h"
 
 static void to_hex(const unsigned char d[32], char out[65]) {
     static const char digits[] = "0123456789abcdef";
@@ -185,6 +186,49 @@ static void test_reinit_after_final(void **state) {
     assert_string_equal(hex, "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
 }
 
+/* The CPU's SHA instructions (used where it has them) and the C rounds
+ * give the same digests: on the one-million-'a' vector, and on generated
+ * messages of every length to 2 KB and of 1 MB. */
+static void digest(bool portable, const unsigned char *m, size_t n, unsigned char d[32]) {
+    Sha256 s;
+    if (portable)
+        sha256_init_portable(&s);
+    else
+        sha256_init(&s);
+    sha256_update(&s, m, n);
+    sha256_final(&s, d);
+}
+
+static void test_instructions_and_c_agree(void **state) {
+    (void)state;
+    print_message("the CPU's SHA instructions are %s\n", sha256_x86_available() ? "used" : "not there");
+    size_t big = 1u << 20;
+    unsigned char *m = malloc(big);
+    assert_non_null(m);
+    memset(m, 'a', 1000000);
+    unsigned char d[32], e[32];
+    char hex[65];
+    digest(true, m, 1000000, d);
+    to_hex(d, hex);
+    assert_string_equal(hex, "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+    uint32_t x = 2463534242u;
+    for (size_t k = 0; k < big; k++) {
+        x ^= x << 13;
+        x ^= x >> 17;
+        x ^= x << 5;
+        m[k] = (unsigned char)x;
+    }
+    for (size_t n = 0; n <= 2048; n++) {
+        digest(true, m, n, d);
+        digest(false, m, n, e);
+        assert_memory_equal(d, e, 32);
+    }
+    digest(true, m, big, d);
+    digest(false, m, big, e);
+    assert_memory_equal(d, e, 32);
+    free(m);
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_abc),
@@ -195,6 +239,7 @@ int main(void) {
         cmocka_unit_test(test_padding_boundaries),
         cmocka_unit_test(test_split_every_offset),
         cmocka_unit_test(test_reinit_after_final),
+        cmocka_unit_test(test_instructions_and_c_agree),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

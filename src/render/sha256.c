@@ -3,6 +3,8 @@
  * (4.1.2) and the hash computation (6.2.2). Words are big-endian. */
 #include "sha256.h"
 
+#include "sha256_x86.h"
+
 #include <string.h>
 
 /* 4.2.2: the first 32 bits of the fractional parts of the cube roots of
@@ -87,6 +89,12 @@ void sha256_init(Sha256 *s) {
     memcpy(s->h, H0, sizeof H0);
     s->nbytes = 0;
     s->nbuf = 0;
+    s->portable = false;
+}
+
+void sha256_init_portable(Sha256 *s) {
+    sha256_init(s);
+    s->portable = true;
 }
 
 void sha256_update(Sha256 *s, const void *data, size_t n) {
@@ -106,6 +114,11 @@ void sha256_update(Sha256 *s, const void *data, size_t n) {
             return;
         compress(s->h, s->buf);
         s->nbuf = 0;
+    }
+    if (n >= 64 && !s->portable && sha256_x86_available()) {
+        sha256_x86_blocks(s->h, p, n / 64, K);
+        p += n / 64 * 64;
+        n %= 64;
     }
     while (n >= 64) {
         compress(s->h, p);

@@ -8,17 +8,22 @@
 #ifndef VRML_SHA256_H
 #define VRML_SHA256_H
 
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
 
 typedef struct {
     uint32_t h[8];          /* chaining state H0..H7 */
+    bool portable;          /* the C rounds only, never the CPU's SHA
+                               instructions (sha256_x86.h): for tests */
     uint64_t nbytes;        /* total message length so far, in bytes */
     unsigned char buf[64];  /* the current, partly filled block */
     size_t nbuf;            /* bytes used in buf (0..63) */
 } Sha256;
 
 void sha256_init(Sha256 *s);
+/* The same, computed by the C rounds alone (the digests are equal). */
+void sha256_init_portable(Sha256 *s);
 void sha256_update(Sha256 *s, const void *data, size_t n);
 void sha256_final(Sha256 *s, unsigned char out[32]);
 
