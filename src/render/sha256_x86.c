@@ -6,9 +6,18 @@
 #include "sha256_x86.h"
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <cpuid.h>
 #include <immintrin.h>
 
-bool sha256_x86_available(void) { return __builtin_cpu_supports("sha") && __builtin_cpu_supports("sse4.1"); }
+/* CPUID leaf 1 ECX bit 19: SSE4.1; leaf 7 EBX bit 29: SHA (clang 14's
+ * __builtin_cpu_supports knows no "sha") */
+bool sha256_x86_available(void)
+{
+    unsigned a, b, c, d;
+    if (!__get_cpuid(1, &a, &b, &c, &d) || !(c & (1u << 19)))
+        return false;
+    return __get_cpuid_count(7, 0, &a, &b, &c, &d) && (b & (1u << 29));
+}
 
 __attribute__((target("sha,sse4.1"))) void sha256_x86_blocks(uint32_t h[8], const unsigned char *p, size_t n,
                                                             const uint32_t k[64])
