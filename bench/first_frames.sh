@@ -23,4 +23,4 @@ sort -n "$out/times" | awk -v n="$n" '{ t[NR] = $1 } END {
     m = n % 2 ? t[(n + 1) / 2] : (t[n / 2] + t[n / 2 + 1]) / 2
     printf "median %.3f s, worst %.3f s, over 1 s: %d\n", m, t[n], c } $1 > 1 { c++ }'
 echo "slowest:"
-sort -rn "$out/times" | head -10 | sed "s|$corpus/||"
+sort -rn "$out/times" | head -10 | sed "s|$corpus/||" | awk '{ printf "  %.3f s  %s\n", $1, $2 }'
