@@ -42,8 +42,6 @@ void text_int(TextBuffer *b, int64_t v)
     text_put(b, buf, (size_t)n);
 }
 
-static void fallback(TextBuffer *b, const char *format, double v) { text_printf(b, format, v); }
-
 /* a * 10^shift, shift in -22..22, rounded once. */
 static double scaled(double a, int shift) { return shift >= 0 ? a * pow10s[shift] : a / pow10s[-shift]; }
 
@@ -91,7 +89,7 @@ static int trimmed(const char *s, int n)
 void text_g6(TextBuffer *b, double v)
 {
     if (!isfinite(v)) {
-        fallback(b, "%.6g", v);
+        text_printf(b, "%.6g", v);
         return;
     }
     char buf[40];
@@ -107,7 +105,7 @@ void text_g6(TextBuffer *b, double v)
     uint32_t d;
     int e;
     if (!six_digits(a, &d, &e)) {
-        fallback(b, "%.6g", v);
+        text_printf(b, "%.6g", v);
         return;
     }
     char ds[6];
@@ -154,14 +152,14 @@ void text_f6(TextBuffer *b, double v)
 {
     double a = fabs(v);
     if (!(a < 9e15)) { /* inf, NaN, or past where whole + fraction are exact */
-        fallback(b, "%.6f", v);
+        text_printf(b, "%.6f", v);
         return;
     }
     double whole = floor(a);
     double r = (a - whole) * 1e6; /* a - whole is exact */
     double micros = floor(r), frac = r - micros;
     if (fabs(frac - 0.5) < TIE_WINDOW) {
-        fallback(b, "%.6f", v);
+        text_printf(b, "%.6f", v);
         return;
     }
     uint64_t w = (uint64_t)whole, m = (uint64_t)micros + (frac > 0.5);

@@ -457,38 +457,54 @@ size_t gpu_batch_for(GpuGeometry *g, const Draw *draws, size_t n)
     return g->nbatches - 1;
 }
 
+/* The slot of view sig's culled indices: a valid one kept for it, else
+ * the next to make again (*fresh; marked invalid until made). */
+static CulledView *view_slot(Culled *c, uint64_t sig, bool *fresh)
+{
+    for (int k = 0; k < CULLED_VIEWS; k++)
+        if (c->views[k].valid && c->views[k].signature == sig) {
+            *fresh = false;
+            return &c->views[k];
+        }
+    CulledView *cv = &c->views[c->next++ % CULLED_VIEWS];
+    cv->valid = false;
+    cv->signature = sig;
+    *fresh = true;
+    return cv;
+}
+
+/* The kept indices into the view's own index buffer. */
+static void upload_kept(CulledView *cv, const uint32_t *kept, size_t n)
+{
+    if (!cv->ebo)
+        glGenBuffers(1, &cv->ebo);
+    /* not through GL_ELEMENT_ARRAY_BUFFER: that is the VAO's */
+    glBindBuffer(GL_COPY_WRITE_BUFFER, cv->ebo);
+    glBufferData(GL_COPY_WRITE_BUFFER, (GLsizeiptr)(n ? n : 1) * (GLsizeiptr)sizeof *kept, kept, GL_STREAM_DRAW);
+    glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
+    cv->count = (GLsizei)n;
+}
+
 void gpu_culled_indices(Culled *c, bool cull, const CullView *view, const float *positions, uint32_t vertex_count,
                         const uint32_t *indices, GLsizei count, GLuint *ebo, GLsizei *n, size_t *culled)
 {
     *n = count;
     if (!cull || !positions || !indices)
         return;
-    uint64_t sig = cull_view_signature(view);
-    int k = 0;
-    while (k < CULLED_VIEWS && !(c->views[k].valid && c->views[k].signature == sig))
-        k++;
-    if (k == CULLED_VIEWS) {
-        k = (int)(c->next++ % CULLED_VIEWS);
-        c->views[k].valid = false;
+    bool fresh;
+    CulledView *cv = view_slot(c, cull_view_signature(view), &fresh);
+    if (fresh) {
         uint32_t *kept = malloc((count ? (size_t)count : 1) * sizeof *kept);
         size_t nk = kept ? cull_triangles(view, positions, 0, vertex_count, indices, (size_t)count, kept) : SIZE_MAX;
         if (nk != SIZE_MAX) {
-            if (!c->views[k].ebo)
-                glGenBuffers(1, &c->views[k].ebo);
-            /* not through GL_ELEMENT_ARRAY_BUFFER: that is the VAO's */
-            glBindBuffer(GL_COPY_WRITE_BUFFER, c->views[k].ebo);
-            glBufferData(GL_COPY_WRITE_BUFFER, (GLsizeiptr)(nk ? nk : 1) * (GLsizeiptr)sizeof *kept, kept,
-                         GL_STREAM_DRAW);
-            glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
-            c->views[k].count = (GLsizei)nk;
-            c->views[k].signature = sig;
-            c->views[k].valid = true;
+            upload_kept(cv, kept, nk);
+            cv->valid = true;
         }
         free(kept);
     }
-    if (c->views[k].valid) {
-        *ebo = c->views[k].ebo;
-        *n = c->views[k].count;
+    if (cv->valid) {
+        *ebo = cv->ebo;
+        *n = cv->count;
         *culled += (size_t)(count - *n) / 3;
     }
 }
@@ -527,17 +543,11 @@ static bool cull_batch_parts(const GpuBatch *b, const CullView *view, CulledView
             old_start = cv->part_ends[p];
         ends[p] = (uint32_t)n;
     }
-    if (!cv->ebo)
-        glGenBuffers(1, &cv->ebo);
-    /* not through GL_ELEMENT_ARRAY_BUFFER: that is the VAO's */
-    glBindBuffer(GL_COPY_WRITE_BUFFER, cv->ebo);
-    glBufferData(GL_COPY_WRITE_BUFFER, (GLsizeiptr)(n ? n : 1) * (GLsizeiptr)sizeof *kept, kept, GL_STREAM_DRAW);
-    glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
+    upload_kept(cv, kept, n);
     free(cv->kept);
     free(cv->part_ends);
     cv->kept = kept;
     cv->part_ends = ends;
-    cv->count = (GLsizei)n;
     memset(cv->dirty, 0, b->nparts);
     cv->any_dirty = false;
     return true;
@@ -555,24 +565,16 @@ void gpu_culled_batch_indices(GpuBatch *b, bool cull, const CullView *view, GLui
     }
     if (!cull || !b->positions || !b->indices)
         return;
-    Culled *c = &b->culled;
-    uint64_t sig = cull_view_signature(view);
-    int k = 0;
-    while (k < CULLED_VIEWS && !(c->views[k].valid && c->views[k].signature == sig))
-        k++;
-    if (k == CULLED_VIEWS) { /* a new view: every part culled */
-        k = (int)(c->next++ % CULLED_VIEWS);
-        CulledView *cv = &c->views[k];
-        cv->valid = false;
+    bool fresh;
+    CulledView *cv = view_slot(&b->culled, cull_view_signature(view), &fresh);
+    if (fresh) { /* a new view: every part culled */
         if (!cv->dirty)
             cv->dirty = malloc(b->nparts ? b->nparts : 1);
         if (!cv->dirty)
             return;
         memset(cv->dirty, 1, b->nparts);
         cv->any_dirty = true;
-        cv->signature = sig;
     }
-    CulledView *cv = &c->views[k];
     if (cv->any_dirty) {
         cv->valid = cull_batch_parts(b, view, cv);
         if (!cv->valid)
