@@ -8,6 +8,7 @@
 #include "../src/render/context.h"
 #include "../src/render/gl.h"
 #include "../src/render/headless.h"
+#include "leak_check.h"
 
 #include <stdio.h>
 
@@ -81,10 +82,12 @@ static int setup_lighting(void **state, RenderLighting how)
 static int setup_forward(void **state) { return setup_lighting(state, RENDER_LIGHTING_FORWARD); }
 static int setup_deferred(void **state) { return setup_lighting(state, RENDER_LIGHTING_DEFERRED); }
 
+/* (and the leak check before exit: leak_check.h) */
 #define run_both_ways(tests)                                                                          \
-    (_cmocka_run_group_tests("forward lighting", tests, sizeof(tests) / sizeof((tests)[0]), setup_forward, \
-                             teardown) +                                                              \
-     _cmocka_run_group_tests("deferred lighting", tests, sizeof(tests) / sizeof((tests)[0]), setup_deferred, \
-                             teardown))
+    leak_check_now(                                                                                   \
+        _cmocka_run_group_tests("forward lighting", tests, sizeof(tests) / sizeof((tests)[0]), setup_forward, \
+                                teardown) +                                                           \
+        _cmocka_run_group_tests("deferred lighting", tests, sizeof(tests) / sizeof((tests)[0]), setup_deferred, \
+                                teardown))
 
 #endif

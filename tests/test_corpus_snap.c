@@ -7,6 +7,7 @@
  * 350 worlds do not pay 350 process starts. */
 #include "test_util.h"
 
+#include "leak_check.h"
 #include "../src/events/bindable.h"
 #include "../src/events/world.h"
 #include "../src/render/context.h"
@@ -158,5 +159,5 @@ int main(int argc, char **argv)
     }
     corpus_dir = argv[1];
     const struct CMUnitTest tests[] = { cmocka_unit_test(test_every_corpus_world_snaps) };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return leak_check_now(cmocka_run_group_tests(tests, NULL, NULL));
 }
