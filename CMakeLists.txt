@@ -45,15 +45,32 @@ add_library(vrml_core STATIC
   src/core/parse_script.c
   src/core/parse_values.c
   src/core/parser.c
+  src/core/plugin.c
   src/core/proto.c
   src/core/registry.c
   src/core/resource.c
   src/core/scene.c
   src/core/text_buffer.c
+  src/core/url.c
+  src/core/url_loader.c
   src/core/value.c
   src/core/value_print.c
   src/core/writer.c)
-target_link_libraries(vrml_core PUBLIC ZLIB::ZLIB m)
+target_link_libraries(vrml_core PUBLIC ZLIB::ZLIB m ${CMAKE_DL_LIBS})
+# where plugin.h looks last for the libraries it opens (the sanitizers'
+# dlopen ignores the run path)
+target_compile_definitions(vrml_core PRIVATE VRML_PLUGIN_DIR="${CMAKE_BINARY_DIR}")
+
+# The network fetcher (http, https through libcurl, and the disk cache),
+# a shared library no program links: the URL loader opens it at a
+# world's first network URL (src/net/net_fetch.h), so that runs on local
+# files never load curl and its TLS libraries.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CURL REQUIRED IMPORTED_TARGET libcurl)
+add_library(vrml_net_curl SHARED src/net/curl_fetch.c src/net/http_cache.c)
+set_target_properties(vrml_net_curl PROPERTIES C_VISIBILITY_PRESET hidden)
+target_link_libraries(vrml_net_curl PRIVATE PkgConfig::CURL)
+add_dependencies(vrml_core vrml_net_curl)
 
 add_library(vrml_events STATIC
   src/events/bindable.c
@@ -84,6 +101,7 @@ add_library(vrml_nodes STATIC
   src/nodes/geometry_events.c
   src/nodes/env_sensors.c
   src/nodes/grouping.c
+  src/nodes/inline.c
   src/nodes/interaction.c
   src/nodes/interpolators.c
   src/nodes/matrix.c
@@ -186,7 +204,6 @@ add_library(vrml_snapshot STATIC
 target_link_libraries(vrml_snapshot PUBLIC vrml_gl vrml_png vrml_sha256 ${CMAKE_DL_LIBS})
 # the image reader is built with the programs that open it
 add_dependencies(vrml_snapshot vrml_image_oiio)
-target_compile_definitions(vrml_snapshot PRIVATE VRML_IMAGE_LIBRARY_DIR="${CMAKE_BINARY_DIR}")
 
 # Headless: the OSMesa context, and snapshots read straight from it.
 add_library(vrml_headless STATIC

@@ -96,6 +96,13 @@ set_tests_properties(test_render test_render_nodes test_animated test_geometry_e
   snap_determinism snap_determinism_script snap_out_folders snap_fields PROPERTIES
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/render/lsan.supp")
 
+# Worlds over http from a server the test starts (issue 11): Inlines,
+# EXTERNPROTO, textures, redirects, timeouts, caps, the sandbox, the cache.
+add_test(NAME net_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/net/net_check.sh
+         $<TARGET_FILE:vrml> $<TARGET_FILE:vrml-snap>)
+set_tests_properties(net_check PROPERTIES
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/render/lsan.supp")
+
 # The player (vrml-play) in a window under Xvfb: its --timeline snapshots
 # against snap's, byte for byte; a session driven by xdotool, recorded and
 # replayed (skipped without xdotool); its refusals. One Xvfb at a time;

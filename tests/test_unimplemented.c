@@ -43,9 +43,9 @@ static void test_once_per_type_at_first(void **state)
               "Inline { url \"elsewhere.wrl\" }\n"
               "Inline { url \"elsewhere.wrl\" }\n",
               MISSING_ANY);
-    assert_int_equal(p.diags.count, 2);
+    /* Inline is read now (issue 11): only Text */
+    assert_int_equal(p.diags.count, 1);
     expect_warning(&p.diags.items[0], 3, 18, "Text is not implemented yet");
-    expect_warning(&p.diags.items[1], 5, 1, "Inline is not implemented yet");
     parsed_free(&p);
 }
 
@@ -100,21 +100,20 @@ static void test_only_the_parts_used(void **state)
     /* a trace: only what changes the events sent */
     warn_text(&p, world, MISSING_EVENTS);
     /* Scripts run (issue 9), sensors sense (issue 10) */
-    assert_int_equal(p.diags.count, 3);
+    assert_int_equal(p.diags.count, 2);
     expect_warning(&p.diags.items[0], 4, 16, "AudioClip is not implemented yet");
-    expect_warning(&p.diags.items[1], 5, 1, "Inline is not implemented yet");
-    expect_warning(&p.diags.items[2], 7, 41, "MovieTexture is not implemented yet");
+    expect_warning(&p.diags.items[1], 7, 41, "MovieTexture is not implemented yet");
     parsed_free(&p);
     /* a snapshot, with no sound: no Sound */
     warn_text(&p, world, MISSING_DRAW | MISSING_EVENTS);
-    assert_int_equal(p.diags.count, 4);
+    assert_int_equal(p.diags.count, 3);
     expect_warning(&p.diags.items[0], 2, 18, "Text is not implemented yet");
     parsed_free(&p);
     /* a check: everything */
     warn_text(&p, world, MISSING_ANY);
-    assert_int_equal(p.diags.count, 5);
+    assert_int_equal(p.diags.count, 4);
     expect_warning(&p.diags.items[1], 4, 1, "Sound is not implemented yet");
-    expect_warning(&p.diags.items[3], 5, 1, "Inline is not implemented yet");
+    expect_warning(&p.diags.items[3], 7, 41, "MovieTexture is not implemented yet");
     parsed_free(&p);
 }
 

@@ -2,6 +2,7 @@
 #include "options.h"
 
 #include "../nodes/catalog.h"
+#include "../nodes/inline.h"
 
 #include <errno.h>
 #include <math.h>
@@ -93,4 +94,41 @@ int option_script(const char *cmd, int argc, char **argv, int *k, ScriptOptions 
     else
         o->memory = (size_t)v << 20;
     return 1;
+}
+
+int option_net(const char *cmd, int argc, char **argv, int *k, UrlOptions *o)
+{
+    const char *a = argv[*k];
+    if (strcmp(a, "--no-cache") == 0 || strcmp(a, "--offline") == 0) {
+        *(a[2] == 'n' ? &o->net.no_cache : &o->net.offline) = true;
+        return 1;
+    }
+    bool bytes = strcmp(a, "--max-fetch") == 0;
+    if (!bytes && strcmp(a, "--net-timeout") != 0)
+        return 0;
+    if (*k + 1 >= argc) {
+        fprintf(stderr, "vrml %s: %s needs a value\n", cmd, a);
+        return -1;
+    }
+    const char *arg = argv[++*k];
+    double v;
+    if (!option_number(arg, &v) || (bytes ? !(v >= 1 && v <= 9e18 && v == floor(v)) : !(v > 0 && v <= 86400))) {
+        fprintf(stderr, "vrml %s: %s wants %s, found '%s'\n", cmd, a,
+                bytes ? "a whole number of bytes >= 1" : "seconds > 0 (at most 86400)", arg);
+        return -1;
+    }
+    if (bytes)
+        o->net.max_bytes = (long long)v;
+    else
+        o->net.timeout = v;
+    return 1;
+}
+
+void load_world_parts(World *w, const Loader *loader, Unimplemented *missing, unsigned uses, DiagList *diags)
+{
+    Scene *s = world_scene(w);
+    size_t before = s->node_count;
+    world_set_loader(w, loader);
+    inline_load_all(w);
+    unimplemented_warn(missing, s, before, uses, diags);
 }

@@ -20,6 +20,7 @@
 #include "../events/timeline.h"
 #include "../events/world.h"
 #include "../nodes/catalog.h"
+#include "../nodes/inline.h"
 #include "../nodes/interaction.h"
 #include "../nodes/unimplemented.h"
 #include "../render/gl.h"
@@ -76,6 +77,11 @@ typedef struct {
     const char *path;
     Scene *scene;
     World *w;
+    /* Inlines read a level a frame in real time (inline_load_level) */
+    bool loading;
+    int level;
+    size_t media_from;
+    Unimplemented *missing;
     Window *win;
     Headless h;
     bool drawing;
@@ -311,6 +317,8 @@ static void update_title(Player *p)
                      desc ? desc : "");
     if (n >= 0 && (size_t)n < sizeof title && status && *status)
         n += snprintf(title + n, sizeof title - (size_t)n, " \u2014 %s", status);
+    if (n >= 0 && (size_t)n < sizeof title && p->loading)
+        n += snprintf(title + n, sizeof title - (size_t)n, " \u2014 loading Inlines (level %d)\u2026", p->level + 1);
     take_script_messages(p);
     if (p->message[0] && seconds_of(CLOCK_MONOTONIC) > p->message_until)
         p->message[0] = '\0';
@@ -407,6 +415,12 @@ static int run_real_time(Player *p, RealClock *clock)
         }
         update_title(p);
         window_swap(p->win);
+        if (p->loading) { /* the next level of Inlines, after a frame without it */
+            size_t first = p->scene->node_count;
+            p->loading = inline_load_level(p->w, &p->media_from) > 0;
+            unimplemented_warn(p->missing, p->scene, first, MISSING_ANY, &p->runtime);
+            p->level++;
+        }
     }
     /* the end state, as the replay's last image */
     record_line(p, "snap");
@@ -527,7 +541,8 @@ static int usage(void)
 {
     fputs("usage: vrml play WORLD [--size WxH] [--viewpoint NAME] [--record FILE]\n"
           "                 [--timeline FILE [--step DT] --out DIR]\n"
-          "                 [--script-timeout SECONDS] [--script-memory MB]\n", stderr);
+          "                 [--script-timeout SECONDS] [--script-memory MB]\n"
+          "                 " NET_OPTIONS_USAGE "\n", stderr);
     return 2;
 }
 
@@ -538,9 +553,13 @@ int cmd_play(const Registry *reg, int argc, char **argv)
     int width = 640, height = 480;
     ScriptOptions script;
     script_options_default(&script);
+    UrlOptions net;
+    url_options_default(&net);
     for (int k = 0; k < argc; k++) {
         const char *a = argv[k];
         int so = option_script("play", argc, argv, &k, &script);
+        if (so == 0)
+            so = option_net("play", argc, argv, &k, &net);
         if (so < 0)
             return 2;
         if (so)
@@ -594,14 +613,23 @@ int cmd_play(const Registry *reg, int argc, char **argv)
 
     DiagList diags;
     diag_init(&diags);
-    Scene *scene = vrml_parse_file(reg, path, &diags);
+    UrlLoader loader;
+    if (!url_loader_init(&loader, &net)) {
+        fprintf(stderr, "vrml play: out of memory\n");
+        return 1;
+    }
+    script.loader = &loader.loader;
+    ParseOptions po = { .loader = &loader.loader };
+    Scene *scene = vrml_parse_argument(reg, path, &po, &diags);
     Unimplemented missing = { 0 };
     if (scene) /* the player draws, sends events, plays sound and takes input */
         unimplemented_warn(&missing, scene, 0, MISSING_ANY, &diags);
     diag_print(&diags, stderr);
     diag_free(&diags);
-    if (!scene)
+    if (!scene) {
+        url_loader_free(&loader);
         return 1;
+    }
 
     Player p = { .path = path, .scene = scene, .width = width, .height = height,
                  .mx = width / 2.0, .my = height / 2.0, .sent_x = width / 2.0, .sent_y = height / 2.0 };
@@ -623,6 +651,12 @@ int cmd_play(const Registry *reg, int argc, char **argv)
         goto cleanup;
     }
     world_report_to(p.w, &p.runtime);
+    p.missing = &missing;
+    if (timeline_path) /* the whole world before time starts, as in snap */
+        load_world_parts(p.w, &loader.loader, &missing, MISSING_ANY, &p.runtime);
+    else
+        world_set_loader(p.w, &loader.loader);
+    p.loading = !timeline_path;
     if (timeline_path) {
         if (!timeline_load(timeline_path, p.w, &tl, &diags)) {
             diag_print(&diags, stderr);
@@ -679,7 +713,7 @@ int cmd_play(const Registry *reg, int argc, char **argv)
     window_framebuffer_size(p.win, &p.width, &p.height);
     if (!timeline_path && (p.width != width || p.height != height) && p.width > 0 && p.height > 0)
         interaction_resize(p.w, p.width, p.height); /* what the window system gave */
-    p.drawing = headless_init(&p.h, NULL, &p.runtime);
+    p.drawing = headless_init(&p.h, &loader.loader, &p.runtime);
     p.rgb = malloc((size_t)width * (size_t)height * 3);
     if (!p.drawing || !p.rgb) {
         if (p.drawing)
@@ -715,5 +749,6 @@ cleanup:
         free(p.scripts_text);
     }
     scene_free(scene);
+    url_loader_free(&loader);
     return rc;
 }

@@ -1,6 +1,7 @@
 /* vrml snap WORLD [--at T,T...] [--every S --until U] [--timeline FILE]
  *            [--size WxH] [--viewpoint NAME] [--fields A.x,B.y|changed] [--aa]
  *            [--script-timeout S] [--script-memory MB] --out DIR
+ *            [--max-fetch BYTES] [--net-timeout S] [--no-cache] [--offline]
  * Headless (OSMesa) renders on the simulated clock: at each snapshot time
  * the world runs to that time, then the frame is drawn from the current
  * field values and written as DIR/NNNN.png plus a line of
@@ -59,7 +60,8 @@ static int usage(void)
 {
     fputs("usage: vrml snap WORLD --out DIR [--at T,T...] [--every S --until U] [--timeline FILE]\n"
           "                 [--size WxH] [--viewpoint NAME] [--fields A.x,B.y|changed] [--aa]\n"
-          "                 [--script-timeout SECONDS] [--script-memory MB]\n", stderr);
+          "                 [--script-timeout SECONDS] [--script-memory MB]\n"
+          "                 " NET_OPTIONS_USAGE "\n", stderr);
     return 2;
 }
 
@@ -73,9 +75,15 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
     int rc = 2;
     ScriptOptions script;
     script_options_default(&script);
+    UrlOptions net;
+    url_options_default(&net);
+    UrlLoader loader;
+    bool have_loader = false;
     for (int k = 0; k < argc; k++) {
         const char *a = argv[k];
         int so = option_script("snap", argc, argv, &k, &script);
+        if (so == 0)
+            so = option_net("snap", argc, argv, &k, &net);
         if (so < 0)
             goto done;
         if (so)
@@ -149,9 +157,15 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
         goto done;
     }
     rc = 1;
+    if (!(have_loader = url_loader_init(&loader, &net))) {
+        fprintf(stderr, "vrml snap: out of memory\n");
+        goto done;
+    }
+    script.loader = &loader.loader;
+    ParseOptions po = { .loader = &loader.loader };
     DiagList diags;
     diag_init(&diags);
-    Scene *scene = vrml_parse_file(reg, path, &diags);
+    Scene *scene = vrml_parse_argument(reg, path, &po, &diags);
     Unimplemented missing = { 0 };
     if (scene) /* a snapshot shows what is drawn and the events sent */
         unimplemented_warn(&missing, scene, 0, MISSING_DRAW | MISSING_EVENTS, &diags);
@@ -181,6 +195,8 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
         fprintf(stderr, "vrml snap: out of memory\n");
         goto cleanup;
     }
+    world_report_to(w, &runtime);
+    load_world_parts(w, &loader.loader, &missing, MISSING_DRAW | MISSING_EVENTS, &runtime);
     if (timeline_path) {
         if (!timeline_load(timeline_path, w, &tl, &diags)) {
             diag_print(&diags, stderr);
@@ -233,7 +249,7 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
     }
     log.out = jsonl;
     ctx = offscreen_new(width * ss, height * ss, &runtime);
-    drawing = ctx && headless_init(&h, NULL, &runtime);
+    drawing = ctx && headless_init(&h, &loader.loader, &runtime);
     rgb = malloc((size_t)width * (size_t)height * 3);
     if (!drawing || !rgb) {
         if (drawing)
@@ -291,6 +307,8 @@ cleanup:
     world_free(w);
     scene_free(scene);
 done:
+    if (have_loader)
+        url_loader_free(&loader);
     free(snaps.at);
     return rc;
 }

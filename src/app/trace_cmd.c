@@ -1,6 +1,7 @@
 /* vrml trace WORLD [--until T] [--step S] [--start T0] [--timeline FILE]
  *                  [--size WxH] [--viewpoint NAME]
  *                  [--script-timeout S] [--script-memory MB]
+ *                  [--max-fetch BYTES] [--net-timeout S] [--no-cache] [--offline]
  * Runs the world on a simulated clock and prints every event delivered
  * along a ROUTE (and every timeline event), one line each. Ticks are at
  * T0 + k*step (by multiplication, never a running sum) up to --until,
@@ -38,9 +39,13 @@ int cmd_trace(const Registry *reg, int argc, char **argv)
     double until = NAN, step = 0.1, start = 0.0;
     ScriptOptions script;
     script_options_default(&script);
+    UrlOptions net;
+    url_options_default(&net);
     for (int k = 0; k < argc; k++) {
         const char *a = argv[k];
         int so = option_script("trace", argc, argv, &k, &script);
+        if (so == 0)
+            so = option_net("trace", argc, argv, &k, &net);
         if (so < 0)
             return 2;
         if (so)
@@ -79,7 +84,8 @@ int cmd_trace(const Registry *reg, int argc, char **argv)
     if (!path) {
         fprintf(stderr, "usage: vrml trace WORLD [--until T] [--step S] [--start T0] [--timeline FILE]\n"
                         "                  [--size WxH] [--viewpoint NAME]\n"
-                        "                  [--script-timeout SECONDS] [--script-memory MB]\n");
+                        "                  [--script-timeout SECONDS] [--script-memory MB]\n"
+                        "                  " NET_OPTIONS_USAGE "\n");
         return 2;
     }
     if (!(step > 0.0)) {
@@ -90,14 +96,23 @@ int cmd_trace(const Registry *reg, int argc, char **argv)
         until = 0.0;
     DiagList diags;
     diag_init(&diags);
-    Scene *scene = vrml_parse_file(reg, path, &diags);
+    UrlLoader loader;
+    if (!url_loader_init(&loader, &net)) {
+        fprintf(stderr, "vrml trace: out of memory\n");
+        return 1;
+    }
+    script.loader = &loader.loader;
+    ParseOptions po = { .loader = &loader.loader };
+    Scene *scene = vrml_parse_argument(reg, path, &po, &diags);
     Unimplemented missing = { 0 };
     if (scene) /* a trace shows the events sent */
         unimplemented_warn(&missing, scene, 0, MISSING_EVENTS, &diags);
     diag_print(&diags, stderr);
     diag_free(&diags);
-    if (!scene)
+    if (!scene) {
+        url_loader_free(&loader);
         return 1;
+    }
     SimClock clock;
     sim_clock_init(&clock, start);
     World *w = world_new(scene, &clock.base);
@@ -114,6 +129,7 @@ int cmd_trace(const Registry *reg, int argc, char **argv)
         goto done;
     }
     world_report_to(w, &runtime);
+    load_world_parts(w, &loader.loader, &missing, MISSING_EVENTS, &runtime);
     if (viewpoint) {
         /* --viewpoint NAME: the initial view instead of the file's first
          * Viewpoint, which is not bound (6.53, as "#NAME" in a URL): it
@@ -177,5 +193,6 @@ done:
     world_free(w);
     diag_free(&runtime);
     scene_free(scene);
+    url_loader_free(&loader);
     return rc;
 }

@@ -121,9 +121,9 @@ bool lex_header(Lexer *lx)
         if (lx->failed)
             return false;
         if (n == 0 && have == 0)
-            lex_error_at(lx, 1, 1, "expected the header '#VRML V2.0 utf8', found an empty file");
-        else
-            lex_error_at(lx, 1, 1, "expected the header '#VRML V2.0 utf8', found '%s'", found);
+            lex_error_at(lx, 1, 1, "not a VRML97 file: expected the header '#VRML V2.0 utf8', found an empty file");
+        else /* VRML 1.0, X3D, an HTML error page, ... */
+            lex_error_at(lx, 1, 1, "not a VRML97 file: expected the header '#VRML V2.0 utf8', found '%s'", found);
         return false;
     }
     /* the rest of the line is a comment; lex_peek skips it */

@@ -3,8 +3,9 @@
  * (EXTERNPROTO files here; textures in the renderer's image step; Inline,
  * movies, sounds and Script files later), so that nothing else opens
  * files. The local-file loader (resource.c) reads plain paths and file:
- * URLs; a libcurl one will read http: and https: behind the same
- * interface; the fuzz targets use one that refuses everything. */
+ * URLs; the URL loader (url_loader.h) reads those, data: and, through
+ * libcurl, http: and https:; the fuzz targets use one that refuses
+ * everything. */
 #ifndef VRML_LOADER_H
 #define VRML_LOADER_H
 
@@ -30,6 +31,11 @@ struct Loader {
      * for the current folder) and fills *out; false with why ("no such
      * file", "HTTP 404", "not a local file") and *out empty. */
     bool (*load)(const Loader *l, const char *base, const char *ref, Resource *out, char *why, size_t whyn);
+    /* Optional: the n refs (refs[k] relative to bases[k]) will be
+     * loaded soon; a network loader fetches them all at once (issue 11:
+     * a world of 100 Inlines is not 100 round trips). NULL: nothing to
+     * do ahead. */
+    void (*prefetch)(const Loader *l, const char *const *bases, const char *const *refs, size_t n);
     void *user;
 };
 
@@ -39,6 +45,7 @@ extern const Loader loader_local;
 extern const Loader loader_none;
 
 /* ref through l (NULL: loader_local). */
+void loader_prefetch(const Loader *l, const char *const *bases, const char *const *refs, size_t n);
 bool loader_load(const Loader *l, const char *base, const char *ref, Resource *out, char *why, size_t whyn);
 void resource_free(Resource *r);
 

@@ -8,6 +8,7 @@
 
 #include "proto.h"
 #include "resource.h"
+#include "url.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -356,6 +357,11 @@ Scene *vrml_parse(const Registry *reg, const char *url, const ParseOptions *opt,
     return s;
 }
 
+Scene *vrml_parse_resource(const Registry *reg, const Resource *res, const ParseOptions *opt, DiagList *diags)
+{
+    return parse_resource_chained(reg, options_loader(opt), res, diags, NULL, 0);
+}
+
 Scene *vrml_parse_text(const Registry *reg, const char *name, const char *data, size_t size,
                        const ParseOptions *opt, DiagList *diags)
 {
@@ -369,18 +375,32 @@ Scene *vrml_parse_text(const Registry *reg, const char *name, const char *data, 
     return s;
 }
 
-Scene *vrml_parse_file(const Registry *reg, const char *path, DiagList *diags)
+/* The file at path as it is, its URLs through loader. */
+static Scene *parse_path(const Registry *reg, const Loader *loader, const char *path, DiagList *diags)
 {
-    /* a path as given on a command line: '#' and ':' are part of the
-     * name, not a fragment or a scheme */
     Resource res = { .url = str_dup(path), .path = str_dup(path) };
     Scene *s = NULL;
     if (res.url && res.path)
-        s = parse_resource_chained(reg, &loader_local, &res, diags, NULL, 0);
+        s = parse_resource_chained(reg, loader, &res, diags, NULL, 0);
     else
         diag_add(diags, DIAG_ERROR, path, 1, 1, "out of memory");
     resource_free(&res);
     return s;
+}
+
+Scene *vrml_parse_file(const Registry *reg, const char *path, DiagList *diags)
+{
+    /* a path as given on a command line: '#' and ':' are part of the
+     * name, not a fragment or a scheme */
+    return parse_path(reg, &loader_local, path, diags);
+}
+
+Scene *vrml_parse_argument(const Registry *reg, const char *arg, const ParseOptions *opt, DiagList *diags)
+{
+    UrlKind kind = url_kind(arg);
+    if (kind == URL_HTTP || kind == URL_FILE || kind == URL_DATA)
+        return vrml_parse(reg, arg, opt, diags);
+    return parse_path(reg, options_loader(opt), arg, diags);
 }
 
 Scene *vrml_parse_memory(const Registry *reg, const char *name, const char *data, size_t size, DiagList *diags)

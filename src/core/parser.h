@@ -32,6 +32,9 @@ typedef struct {
  * when there were errors; the diagnostics (errors and warnings) go to
  * diags either way. */
 Scene *vrml_parse(const Registry *reg, const char *url, const ParseOptions *opt, DiagList *diags);
+/* Parses a loaded resource (loader.h): its file or bytes, named by its
+ * URL. */
+Scene *vrml_parse_resource(const Registry *reg, const Resource *res, const ParseOptions *opt, DiagList *diags);
 /* Parses a world held in memory, named name (its URLs are relative to
  * that name). */
 Scene *vrml_parse_text(const Registry *reg, const char *name, const char *data, size_t size,
@@ -39,6 +42,10 @@ Scene *vrml_parse_text(const Registry *reg, const char *name, const char *data, 
 /* The file at path, taken as it is ('#' and ':' are part of the name),
  * its URLs found as local files. */
 Scene *vrml_parse_file(const Registry *reg, const char *path, DiagList *diags);
+/* The world a command line names: a URL when it starts with http:,
+ * https:, file: or data:, else a path taken as it is; its URLs through
+ * opt's loader. */
+Scene *vrml_parse_argument(const Registry *reg, const char *arg, const ParseOptions *opt, DiagList *diags);
 Scene *vrml_parse_memory(const Registry *reg, const char *name, const char *data, size_t size, DiagList *diags);
 
 /* Parses one field value written as VRML text (used for the catalogue's

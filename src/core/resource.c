@@ -4,6 +4,7 @@
  * way (a file fetched over the network arrives as bytes). */
 #include "resource.h"
 #include "alloc.h"
+#include "url.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -138,47 +139,13 @@ size_t source_read(void *source, char *dst, size_t n, bool *failed)
     return (size_t)got;
 }
 
-static bool has_scheme(const char *ref)
-{
-    const char *p = ref;
-    while ((*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z') || (*p >= '0' && *p <= '9') ||
-           *p == '+' || *p == '-' || *p == '.')
-        p++;
-    return *p == ':' && p - ref > 1; /* one letter would be a drive */
-}
-
 char *resource_resolve_local(const char *base, const char *ref, char **fragment)
 {
     *fragment = NULL;
-    if (strncmp(ref, "file://", 7) == 0)
-        ref += 7;
-    else if (strncmp(ref, "file:", 5) == 0)
-        ref += 5;
-    else if (has_scheme(ref))
+    UrlKind kind = url_kind(ref);
+    if (kind != URL_LOCAL && kind != URL_FILE)
         return NULL;
-    const char *hash = strchr(ref, '#');
-    size_t rlen = hash ? (size_t)(hash - ref) : strlen(ref);
-    if (hash) {
-        *fragment = str_dup(hash + 1);
-        if (!*fragment)
-            return NULL;
-    }
-    size_t dlen = 0;
-    if (ref[0] != '/' && base) {
-        const char *slash = strrchr(base, '/');
-        dlen = slash ? (size_t)(slash - base) + 1 : 0;
-    }
-    char *out = malloc(dlen + rlen + 1);
-    if (!out) {
-        free(*fragment);
-        *fragment = NULL;
-        return NULL;
-    }
-    if (dlen)
-        memcpy(out, base, dlen);
-    memcpy(out + dlen, ref, rlen);
-    out[dlen + rlen] = '\0';
-    return out;
+    return url_resolve(base && url_kind(base) == URL_HTTP ? NULL : base, ref, fragment);
 }
 
 Source *source_open_resource(const Resource *r, char *err, size_t errn)
@@ -229,8 +196,14 @@ static bool load_none(const Loader *l, const char *base, const char *ref, Resour
     return false;
 }
 
-const Loader loader_local = { load_local, NULL };
-const Loader loader_none = { load_none, NULL };
+const Loader loader_local = { .load = load_local };
+const Loader loader_none = { .load = load_none };
+
+void loader_prefetch(const Loader *l, const char *const *bases, const char *const *refs, size_t n)
+{
+    if (l && l->prefetch)
+        l->prefetch(l, bases, refs, n);
+}
 
 bool loader_load(const Loader *l, const char *base, const char *ref, Resource *out, char *why, size_t whyn)
 {

@@ -62,6 +62,10 @@ static void node_free(Node *n)
         for (int k = 0; k < n->type->field_count; k++)
             value_free(&n->values[k]);
     free(n->values);
+    if (n->inlined) {
+        value_free(n->inlined);
+        free(n->inlined);
+    }
     free(n->name);
     free(n->is);
     free(n->defaulted);
@@ -143,7 +147,7 @@ Node *scene_new_node(Scene *s, const NodeType *t)
         return NULL;
     }
     if (own_again)
-        s->files[s->file_count++] = (SceneFile){ n->id, NULL };
+        s->files[s->file_count++] = (SceneFile){ n->id, NULL, NULL };
     return n;
 }
 
@@ -274,13 +278,13 @@ bool scene_absorb(Scene *into, Scene *from, Value *roots)
         return false;
     }
     uint32_t base = (uint32_t)into->node_count;
-    into->files[into->file_count++] = (SceneFile){ base, from->url };
+    into->files[into->file_count++] = (SceneFile){ base, from->url, NULL };
     from->url = NULL;
     for (size_t k = 0; k < from->file_count; k++) { /* what from had absorbed */
         char *url = from->files[k].url;
         if (!url && into->files[into->file_count - 1 - k].url) /* from's own again */
             url = str_dup(into->files[into->file_count - 1 - k].url);
-        into->files[into->file_count++] = (SceneFile){ base + from->files[k].first_id, url };
+        into->files[into->file_count++] = (SceneFile){ base + from->files[k].first_id, url, from->files[k].inliner };
     }
     from->file_count = 0;
     for (size_t k = 0; k < from->node_count; k++) {
@@ -321,14 +325,20 @@ static size_t routes_keep(Route **routes, size_t n, const bool *gone, bool free_
     return kept;
 }
 
-const char *scene_node_url(const Scene *s, const Node *n)
+const SceneFile *scene_node_file(const Scene *s, const Node *n)
 {
     while (n->owner)
         n = n->owner;
-    const char *url = s->url;
+    const SceneFile *file = NULL;
     for (size_t k = 0; k < s->file_count && s->files[k].first_id <= n->id; k++)
-        url = s->files[k].url ? s->files[k].url : s->url;
-    return url;
+        file = s->files[k].url ? &s->files[k] : NULL;
+    return file;
+}
+
+const char *scene_node_url(const Scene *s, const Node *n)
+{
+    const SceneFile *file = scene_node_file(s, n);
+    return file ? file->url : s->url;
 }
 
 size_t route_list_drop(Route **routes, size_t n, const bool *gone) { return routes_keep(routes, n, gone, true); }
@@ -361,6 +371,9 @@ void scene_release(Scene *s, const bool *gone)
             n->instance->route_count = route_list_keep(n->instance->routes, n->instance->route_count, gone);
     }
     s->route_count = route_list_drop(s->routes, s->route_count, gone);
+    for (size_t k = 0; k < s->file_count; k++)
+        if (s->files[k].inliner && gone[s->files[k].inliner->id])
+            s->files[k].inliner = NULL;
     for (size_t k = 0; k < s->node_count; k++)
         if (gone[k] && s->nodes[k] && !s->nodes[k]->is_template) {
             node_free(s->nodes[k]);

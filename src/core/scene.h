@@ -72,6 +72,10 @@ struct Node {
                                    node is part of; NULL at file level */
     uint32_t changes;           /* counts field changes by events, so
                                    the renderer knows what to rebuild */
+    Value *inlined;             /* an Inline's children, its url's file's
+                                   top-level nodes, once read (6.25);
+                                   NULL before; owned (the nodes are the
+                                   scene's) */
 };
 
 typedef struct ProtoDef {
@@ -98,6 +102,8 @@ typedef struct ProtoDef {
 typedef struct {
     uint32_t first_id;
     char *url;                  /* owned */
+    const Node *inliner;        /* the Inline whose children it holds
+                                   (6.25); NULL: none, or let go */
 } SceneFile;
 
 typedef struct Scene {
@@ -130,6 +136,9 @@ bool scene_absorb(Scene *into, Scene *from, Value *roots);
  * diagnostics at n's line and for URLs relative to it, 4.5.3). A PROTO
  * instance's copies belong to the instance's file. */
 const char *scene_node_url(const Scene *s, const Node *n);
+/* The absorbed file n was read from (as scene_node_url), or NULL for the
+ * scene's own. */
+const SceneFile *scene_node_file(const Scene *s, const Node *n);
 /* Frees the nodes marked in gone (by node id; PROTO definitions' nodes
  * are never freed), which nothing kept may point at any more (a replaced
  * Inline's, a Script's at shutdown), and the routes from or to them, with

@@ -118,6 +118,15 @@ void world_warn_at(World *w, const Node *n, const char *what)
                  n ? n->col : 0, "%s", what);
 }
 
+void world_warn_diag(World *w, const Diag *d)
+{
+    if (w->diags)
+        diag_add(w->diags, DIAG_WARNING, d->file, d->line, d->col, "%s", d->message);
+}
+
+void world_set_loader(World *w, const Loader *loader) { w->loader = loader; }
+const Loader *world_loader(const World *w) { return w->loader; }
+
 uint32_t world_next_serial(World *w, const char *type)
 {
     uintptr_t n = (uintptr_t)name_map_get(&w->type_counts, type) + 1;
@@ -289,8 +298,11 @@ const char *world_label(World *w, const Node *n)
     if (r->label)
         return r->label;
     char buf[512];
+    const SceneFile *file = n->name && !n->owner ? scene_node_file(w->scene, n) : NULL;
     if (n->name && n->owner)
         snprintf(buf, sizeof buf, "%s/%s", world_label(w, n->owner), n->name);
+    else if (file && file->inliner) /* 6.25: the Inline's names are its own */
+        snprintf(buf, sizeof buf, "%s/%s", world_label(w, file->inliner), n->name);
     else if (n->name)
         snprintf(buf, sizeof buf, "%s", n->name);
     else {

@@ -22,6 +22,7 @@
 #ifndef VRML_WORLD_H
 #define VRML_WORLD_H
 
+#include "../core/loader.h"
 #include "../core/scene.h"
 #include "clock.h"
 
@@ -54,6 +55,11 @@ typedef struct NodeBehaviour {
 World *world_new(Scene *scene, const Clock *clock);
 void world_free(World *w);
 
+/* The loader of the URLs behaviours read while the world runs (Inline,
+ * Anchor; loader.h); NULL (the default): local files only. Not owned. */
+void world_set_loader(World *w, const Loader *loader);
+const Loader *world_loader(const World *w);
+
 /* Where the world reports what it could not do (an event lost for want of
  * memory, nodes it could not take in): warnings; NULL (the default)
  * keeps none. */
@@ -62,6 +68,9 @@ void world_report_to(World *w, DiagList *diags);
  * at node n's statement when n is not NULL. */
 void world_warn(World *w, const char *what);
 void world_warn_at(World *w, const Node *n, const char *what);
+/* A diagnostic of a file the world read while running (an Inline's), at
+ * its own place, as a warning: such files never stop the world. */
+void world_warn_diag(World *w, const Diag *d);
 
 /* A world that grows and shrinks while it runs (Inline, Script):
  * world_adopt takes in every node and route the scene gained since the

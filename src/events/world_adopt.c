@@ -109,8 +109,8 @@ static bool push_value(Work *wk, bool *mark, const Value *v)
     return true;
 }
 
-/* What n holds: its node fields and, for a PROTO instance, the copies of
- * its body (4.8.2). */
+/* What n holds: its node fields, for a PROTO instance the copies of its
+ * body (4.8.2), for an Inline what it read (6.25). */
 static bool push_held(Work *wk, bool *mark, const Node *n)
 {
     for (int f = 0; f < n->type->field_count; f++)
@@ -119,7 +119,7 @@ static bool push_held(Work *wk, bool *mark, const Node *n)
     for (size_t k = 0; n->instance && k < n->instance->root_count; k++)
         if (!push(wk, mark, n->instance->roots[k]))
             return false;
-    return true;
+    return !n->inlined || push_value(wk, mark, n->inlined); /* an Inline's children */
 }
 
 /* Everything held from the work list on, marked (transitively). */

@@ -21,16 +21,13 @@ int world_load_urls(World *w, const Loader *loader, const char *base, const Valu
             continue;
         }
         /* the whole file, header and all, as the world it is */
-        char *found = str_dup(r.url);
-        resource_free(&r);
         ParseOptions po = { .loader = loader };
         DiagList d;
         diag_init(&d);
-        Scene *from = found ? vrml_parse(scene->registry, found, &po, &d) : NULL;
+        Scene *from = vrml_parse_resource(scene->registry, &r, &po, &d);
         if (from && url)
-            *url = found;
-        else
-            free(found);
+            *url = str_dup(r.url);
+        resource_free(&r);
         if (!from && d.count && d.items[0].line > 1)
             snprintf(fail, sizeof fail, "line %d: %s", d.items[0].line, d.items[0].message);
         else if (!from && d.count) /* it could not be read */

@@ -41,7 +41,7 @@ Node *anchor_follow(World *w, Node *anchor)
     Value roots;
     Scene *s = world_scene(w);
     /* 4.5.3: relative to the file the Anchor is written in */
-    int got = world_load_urls(w, NULL, scene_node_url(s, anchor), urls, &roots, NULL, anchor_warning, &fw);
+    int got = world_load_urls(w, world_loader(w), scene_node_url(s, anchor), urls, &roots, NULL, anchor_warning, &fw);
     if (got < 0)
         anchor_warning(&fw, u[0], "out of memory");
     if (got <= 0)

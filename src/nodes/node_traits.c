@@ -15,7 +15,7 @@ static bool has_panorama(const Node *n)
     return false;
 }
 
-/* The issues that will implement each: URLs (Inline), media (Text,
+/* The issues that will implement each: media (Text,
  * Background images, MovieTexture, sound). */
 #define NOT_YET "is not implemented yet: "
 #define NOT_SENT "it sends no events"
@@ -42,8 +42,7 @@ static const NodeTraits traits[STANDARD_COUNT] = {
     [STANDARD_Extrusion] = { .behaviour = &geometry_events_behaviour, .mesh = mesh_build_extrusion },
     [STANDARD_Fog] = { .behaviour = &fog_behaviour },
     [STANDARD_Group] = { .behaviour = &grouping_behaviour },
-    [STANDARD_Inline] = { .missing = NOT_YET "the world its url names is not read",
-                          .missing_in = MISSING_DRAW | MISSING_EVENTS },
+    [STANDARD_Inline] = { .behaviour = &inline_behaviour },
     [STANDARD_IndexedFaceSet] = { .behaviour = &geometry_events_behaviour, .mesh = mesh_build_indexed_face_set },
     [STANDARD_IndexedLineSet] = { .behaviour = &geometry_events_behaviour, .mesh = mesh_build_indexed_line_set },
     [STANDARD_MovieTexture] = { .missing = NOT_YET "no movie is loaded or shown, and " NOT_SENT,

@@ -205,7 +205,7 @@ static void walk_proxy(Walk *w, const Node *raw, const Mat4 *parent, size_t coll
                 f->proxies[f->nproxies++] = (ProxyItem){ geometry, collision, m };
         }
     } else {
-        const Value *kids = node_known(n, WF_children);
+        const Value *kids = is_type(n, STANDARD_Inline) ? n->inlined : node_known(n, WF_children);
         if (!kids && is_type(n, STANDARD_Switch)) {
             const Value *choice = node_known(n, WF_choice);
             int32_t which = node_known(n, WF_whichChoice)->u.i;
@@ -349,6 +349,9 @@ static void walk_node(Walk *w, const Node *raw, const Mat4 *parent)
         }
     } else if (is_type(n, STANDARD_Group) || is_type(n, STANDARD_Anchor)) {
         walk_children(w, n, true, node_known(n, WF_children), &m);
+    } else if (is_type(n, STANDARD_Inline)) {
+        if (n->inlined) /* 6.25: a group of the file's top-level nodes */
+            walk_children(w, n, true, n->inlined, &m);
     } else if (is_type(n, STANDARD_Collision)) {
         walk_collision(w, n, &m);
     } else if (is_type(n, STANDARD_Billboard)) {
@@ -462,6 +465,7 @@ bool frame_collect(const Scene *s, const Bound *bound, Frame *frame)
 {
     memset(frame, 0, sizeof *frame);
     frame->base_url = s->url;
+    frame->scene = s;
     mat4_identity(&frame->viewpoint_model);
     mat4_identity(&frame->background_model);
     mat4_identity(&frame->fog_model);

@@ -75,7 +75,9 @@ typedef struct {
     size_t ncollisions, collisions_cap;
     const Node *viewpoint, *navigation, *background, *fog;
     Mat4 viewpoint_model, background_model, fog_model;
-    const char *base_url; /* the world's file, for relative texture URLs */
+    const char *base_url; /* the world's file */
+    const Scene *scene;   /* where each node's file is (scene_node_url:
+                             the base of its relative URLs, 4.5.3) */
     double eye[3];       /* world position of the viewer */
     Mat4 view;           /* world -> eye */
     Mat4 camera;         /* eye -> world (the inverse of view) */

@@ -1,11 +1,7 @@
 /* OpenImageIO, loaded when a world first reads an image file: the shared
  * library vrml_image_oiio (image_io.cpp) is opened then, so that a
  * process drawing worlds without textures never pays its ~0.45 s and
- * ~120 MB (issue 15). It is looked for by its name (the program's run
- * path: the build folder), then beside the program, in lib/ beside the
- * program's folder, and in the folder it was built in
- * (VRML_IMAGE_LIBRARY_DIR; the sanitizers' dlopen does not search the
- * run path). */
+ * ~120 MB (issue 15); plugin.h says where it is looked for. */
 #ifndef VRML_IMAGE_LIBRARY_H
 #define VRML_IMAGE_LIBRARY_H
 

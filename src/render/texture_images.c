@@ -214,8 +214,8 @@ void texture_images_update(TextureImages *ti, const Frame *f, DiagList *diags)
     for (size_t k = 0; k < f->count; k++) {
         const Node *app = f->items[k].appearance;
         const Node *t = app ? node_in_field(app, WF_texture) : NULL;
-        if (t)
-            update_one(ti, t, f->base_url, diags);
+        if (t) /* 4.5.3: relative to the file that holds it (an Inline's) */
+            update_one(ti, t, f->scene ? scene_node_url(f->scene, t) : f->base_url, diags);
     }
     for (size_t k = 0; k < ti->count;) {
         TextureEntry *e = &ti->items[k];

@@ -1,0 +1,211 @@
+/* The URL loader. See url_loader.h. */
+#include "url_loader.h"
+#include "alloc.h"
+#include "plugin.h"
+#include "url.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+void url_options_default(UrlOptions *o)
+{
+    memset(o, 0, sizeof *o);
+    o->net.max_bytes = 100LL * 1000 * 1000;
+    o->net.timeout = 30.0;
+    o->net.max_redirects = 5;
+    o->max_downloads = 10000;
+}
+
+/* The network library, opened at the first network URL. */
+static bool open_network(UrlLoader *u)
+{
+    if (u->fetcher)
+        return true;
+    if (u->net_failed)
+        return false;
+    char why[300] = "";
+    u->library = plugin_open(NET_LIBRARY_NAME, why, sizeof why);
+    NetApiFn fn = u->library ? (NetApiFn)plugin_function(u->library, NET_API_SYMBOL) : NULL;
+    u->api = fn ? fn() : NULL;
+    if (u->library && (!u->api || u->api->version != NET_API_VERSION))
+        snprintf(why, sizeof why, "it is not version %d of %s", NET_API_VERSION, NET_API_SYMBOL);
+    if (u->api && u->api->version == NET_API_VERSION) {
+        u->fetcher = u->api->open(&u->opt.net, why, sizeof why);
+        if (u->fetcher)
+            return true;
+    }
+    snprintf(u->net_why, sizeof u->net_why, "cannot load the network library %s: %s", NET_LIBRARY_NAME, why);
+    u->net_failed = true;
+    return false;
+}
+
+/* Why a file of base may not read url: the sandbox (issue 11), or a
+ * protocol this loader does not read. NULL when it may. */
+static bool refused(const char *base, const char *url, UrlKind kind, char *why, size_t whyn)
+{
+    bool from_network = base && url_kind(base) == URL_HTTP;
+    if (from_network && (kind == URL_LOCAL || kind == URL_FILE)) {
+        snprintf(why, whyn, "'%s' is refused: a world from the network may not read local files", url);
+        return true;
+    }
+    if (kind == URL_SCRIPT) {
+        snprintf(why, whyn, "'%.40s...' is Script code, not a file to read", url);
+        return true;
+    }
+    if (kind == URL_OTHER) {
+        snprintf(why, whyn, "unknown protocol '%.*s:'", (int)url_scheme_length(url), url);
+        return true;
+    }
+    return false;
+}
+
+static void request_free(NetRequest *r)
+{
+    free(r->path);
+    free(r->final_url);
+}
+
+/* The requests for urls not fetched yet, fetched together. */
+static void fetch_new(UrlLoader *u, char *const *urls, size_t n)
+{
+    NetRequest *batch = calloc(n ? n : 1, sizeof *batch);
+    size_t count = 0;
+    if (!batch)
+        return;
+    for (size_t k = 0; k < n; k++) {
+        if (name_map_get(&u->fetched, urls[k]))
+            continue;
+        bool again = false;
+        for (size_t j = 0; j < count && !again; j++)
+            again = strcmp(batch[j].url, urls[k]) == 0;
+        if (!again)
+            batch[count++].url = urls[k];
+    }
+    bool network = count && open_network(u);
+    for (size_t k = 0; k < count; k++) {
+        NetRequest *r = &batch[k];
+        if (!network)
+            memcpy(r->why, u->net_why, sizeof r->why);
+        else if (u->downloads >= u->opt.max_downloads)
+            snprintf(r->why, sizeof r->why, "more than %ld downloads for one world: not fetched", u->opt.max_downloads);
+        else
+            u->downloads++;
+        r->ok = false;
+    }
+    /* those within the cap go to the network at once */
+    size_t asked = 0;
+    for (size_t k = 0; network && k < count; k++)
+        if (!batch[k].why[0]) {
+            NetRequest t = batch[asked];
+            batch[asked++] = batch[k];
+            batch[k] = t;
+        }
+    if (asked)
+        u->api->fetch(u->fetcher, batch, asked);
+    for (size_t k = 0; k < count; k++) {
+        NetRequest *keep = malloc(sizeof *keep);
+        char *url = str_dup(batch[k].url);
+        if (!keep || !url || !GROW(u->requests, u->requests_cap, u->nrequests + 1, 16) ||
+            !name_map_put(&u->fetched, url, keep)) {
+            free(keep);
+            free(url);
+            request_free(&batch[k]);
+            continue;
+        }
+        *keep = batch[k];
+        keep->url = url;
+        u->requests[u->nrequests++] = keep;
+    }
+    free(batch);
+}
+
+static void prefetch(const Loader *l, const char *const *bases, const char *const *refs, size_t n)
+{
+    UrlLoader *u = l->user;
+    char **urls = calloc(n ? n : 1, sizeof *urls);
+    size_t count = 0;
+    for (size_t k = 0; urls && k < n; k++) {
+        char *fragment = NULL, *url = url_resolve(bases[k], refs[k], &fragment);
+        free(fragment);
+        if (url && url_kind(url) == URL_HTTP)
+            urls[count++] = url;
+        else
+            free(url);
+    }
+    if (urls)
+        fetch_new(u, urls, count);
+    for (size_t k = 0; k < count; k++)
+        free(urls[k]);
+    free(urls);
+}
+
+/* A short name for a data: URL in diagnostics. */
+static char *data_name(const char *url)
+{
+    char buf[72];
+    snprintf(buf, sizeof buf, strlen(url) > 60 ? "%.57s..." : "%s", url);
+    return str_dup(buf);
+}
+
+static bool load(const Loader *l, const char *base, const char *ref, Resource *out, char *why, size_t whyn)
+{
+    UrlLoader *u = l->user;
+    memset(out, 0, sizeof *out);
+    char *url = url_resolve(base, ref, &out->fragment);
+    if (!url) {
+        snprintf(why, whyn, "out of memory");
+        resource_free(out);
+        return false;
+    }
+    UrlKind kind = url_kind(url);
+    bool ok = !refused(base, url, kind, why, whyn);
+    if (ok && kind == URL_DATA) {
+        ok = url_data_decode(url, &out->data, &out->size, why, whyn) && (out->url = data_name(url));
+    } else if (ok && kind == URL_HTTP) {
+        fetch_new(u, &url, 1);
+        const NetRequest *r = name_map_get(&u->fetched, url);
+        ok = r && r->ok;
+        if (!r)
+            snprintf(why, whyn, "out of memory");
+        else if (!ok)
+            snprintf(why, whyn, "%s", r->why);
+        else
+            ok = (out->path = str_dup(r->path)) && (out->url = str_dup(r->final_url));
+    } else if (ok) {
+        ok = (out->path = url_local_path(url)) && (out->url = str_dup(out->path));
+        if (!ok)
+            snprintf(why, whyn, "'%s' names no local file", url);
+    }
+    free(url);
+    if (!ok)
+        resource_free(out);
+    return ok;
+}
+
+bool url_loader_init(UrlLoader *u, const UrlOptions *o)
+{
+    memset(u, 0, sizeof *u);
+    u->opt = *o;
+    if (o->net.cache_dir && !(u->cache_dir = str_dup(o->net.cache_dir)))
+        return false;
+    u->opt.net.cache_dir = u->cache_dir;
+    u->loader = (Loader){ .load = load, .prefetch = prefetch, .user = u };
+    name_map_init(&u->fetched);
+    return true;
+}
+
+void url_loader_free(UrlLoader *u)
+{
+    for (size_t k = 0; k < u->nrequests; k++) {
+        request_free(u->requests[k]);
+        free((char *)u->requests[k]->url);
+        free(u->requests[k]);
+    }
+    free(u->requests);
+    name_map_free(&u->fetched);
+    if (u->fetcher)
+        u->api->close(u->fetcher);
+    free(u->cache_dir);
+    memset(u, 0, sizeof *u);
+}

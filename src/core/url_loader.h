@@ -1,0 +1,46 @@
+/* The loader of every URL a world names (issue 11; 4.5): plain paths
+ * and file: URLs read in place, data: URLs decoded (4.5.4), http: and
+ * https: fetched by the network library (src/net/net_fetch.h), opened the
+ * first time one is needed. javascript: and vrmlscript: are Script's own
+ * (4.5.5); other protocols are refused by name.
+ *
+ * The sandbox: what a file from the network names may come from the
+ * network only (never file: or a local path); at most max_downloads
+ * fetches for a world. A URL is fetched once per loader: every later
+ * load of it gets the same bytes (snap and trace stay deterministic
+ * whatever the server does meanwhile). */
+#ifndef VRML_URL_LOADER_H
+#define VRML_URL_LOADER_H
+
+#include "../net/net_fetch.h"
+#include "loader.h"
+#include "name_map.h"
+
+typedef struct {
+    NetOptions net;
+    long max_downloads;
+} UrlOptions;
+
+typedef struct UrlLoader {
+    Loader loader;          /* what the parser and the rest are given */
+    UrlOptions opt;
+    char *cache_dir;        /* the copy opt.net.cache_dir points at */
+    void *library;          /* the network library, once opened */
+    const NetApi *api;
+    NetFetcher *fetcher;
+    bool net_failed;        /* it could not be opened: net_why says why */
+    char net_why[300];
+    NameMap fetched;        /* absolute URL -> NetRequest (malloc'd) */
+    NetRequest **requests;  /* every one, to free */
+    size_t nrequests, requests_cap;
+    long downloads;         /* fetches asked of the network library */
+} UrlLoader;
+
+/* The defaults of issue 11: 100 MB a download, 30 s, 5 redirects, 10,000
+ * downloads, the user's cache. */
+void url_options_default(UrlOptions *o);
+/* False when out of memory. */
+bool url_loader_init(UrlLoader *u, const UrlOptions *o);
+void url_loader_free(UrlLoader *u);
+
+#endif

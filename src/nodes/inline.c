@@ -1,0 +1,198 @@
+/* Inline read. See inline.h. */
+#include "inline.h"
+
+#include "../core/alloc.h"
+#include "../core/parser.h"
+#include "behaviours.h"
+#include "catalog.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void warn(World *w, const Node *n, const char *url, const char *why)
+{
+    char what[900];
+    snprintf(what, sizeof what, "Inline: '%s': %s", url, why);
+    world_warn_at(w, n, what);
+}
+
+/* How many Inlines hold n's file, and whether url is one of the files on
+ * the way up (n's own included): a cycle. */
+static int depth_of(const Scene *s, const Node *n, const char *url, bool *cycle)
+{
+    int depth = 0;
+    *cycle = false;
+    for (const Node *at = n; at; depth++) {
+        *cycle = *cycle || (url && strcmp(scene_node_url(s, at), url) == 0);
+        const SceneFile *file = scene_node_file(s, at);
+        at = file ? file->inliner : NULL;
+        if (depth > INLINE_MAX_DEPTH)
+            break;
+    }
+    return depth - 1;
+}
+
+/* The first of n's URLs that reads as a VRML97 file, absorbed into the
+ * scene: its top-level nodes into *kids. */
+static void read_inline(World *w, Node *n, Value *kids)
+{
+    Scene *s = world_scene(w);
+    const Value *urls = &n->values[F_Inline_url];
+    char *const *u = urls->u.mf.data;
+    const char *base = scene_node_url(s, n);
+    bool cycle;
+    if (urls->u.mf.count && depth_of(s, n, NULL, &cycle) >= INLINE_MAX_DEPTH) {
+        char why[100];
+        snprintf(why, sizeof why, "not read: Inlines nested more than %d deep", INLINE_MAX_DEPTH);
+        warn(w, n, u[0], why);
+        return;
+    }
+    for (size_t k = 0; k < urls->u.mf.count; k++) {
+        Resource r;
+        char why[600];
+        if (!loader_load(world_loader(w), base, u[k], &r, why, sizeof why)) {
+            warn(w, n, u[k], why);
+            continue;
+        }
+        depth_of(s, n, r.url, &cycle);
+        if (cycle) {
+            warn(w, n, u[k], "not read: the Inline is inside that file (a file that inlines itself)");
+            resource_free(&r);
+            return;
+        }
+        ParseOptions po = { .loader = world_loader(w) };
+        DiagList d;
+        diag_init(&d);
+        Scene *from = vrml_parse_resource(s->registry, &r, &po, &d);
+        resource_free(&r);
+        /* its diagnostics where they are, but for the one that says it
+         * could not be read at all (cannot open, not a VRML97 file):
+         * that is the Inline's warning */
+        for (size_t j = 0; j < d.count && (from || d.count > 1); j++)
+            world_warn_diag(w, &d.items[j]);
+        if (!from) {
+            snprintf(why, sizeof why, "not read: %s", d.count ? d.items[0].message : "no reason given");
+            diag_free(&d);
+            warn(w, n, u[k], why);
+            continue;
+        }
+        diag_free(&d);
+        size_t file = s->file_count;
+        if (!scene_absorb(s, from, kids)) {
+            warn(w, n, u[k], "out of memory");
+            return;
+        }
+        s->files[file].inliner = n;
+        return;
+    }
+}
+
+/* Fields that name files a node reads (textures, sounds, movies,
+ * Background's panorama, Script's code): fetched ahead with the
+ * level's Inlines. Anchors are followed only when clicked. */
+static bool reads_url(const Node *n, int field)
+{
+    const FieldDef *f = &n->type->fields[field];
+    size_t len = strlen(f->name);
+    return f->type == VT_MFString && f->access != ACC_EVENTIN && f->access != ACC_EVENTOUT &&
+           (strcmp(f->name, "url") == 0 || (len > 3 && strcmp(f->name + len - 3, "Url") == 0)) &&
+           n->type->standard != STANDARD_Anchor;
+}
+
+/* The first URL of each Inline in todo and of each file-reading field
+ * of the nodes from id first on, fetched together. */
+static void prefetch(World *w, Node **todo, size_t ntodo, size_t first)
+{
+    Scene *s = world_scene(w);
+    const char **bases = NULL, **refs = NULL;
+    size_t n = 0, cap = 0, refs_cap = 0;
+    for (size_t k = 0; k < ntodo; k++) {
+        const Value *urls = &todo[k]->values[F_Inline_url];
+        if (urls->u.mf.count && GROW(bases, cap, n + 1, 64) && GROW(refs, refs_cap, n + 1, 64)) {
+            bases[n] = scene_node_url(s, todo[k]);
+            refs[n++] = ((char **)urls->u.mf.data)[0];
+        }
+    }
+    for (size_t id = first; id < s->node_count; id++) {
+        const Node *m = s->nodes[id];
+        if (!m || m->is_template || m->type->standard < 0 || m->type->standard == STANDARD_Inline)
+            continue;
+        for (int f = 0; f < m->type->field_count; f++)
+            if (reads_url(m, f) && m->values[f].u.mf.count && GROW(bases, cap, n + 1, 64) &&
+                GROW(refs, refs_cap, n + 1, 64)) {
+                bases[n] = scene_node_url(s, m);
+                refs[n++] = ((char **)m->values[f].u.mf.data)[0];
+            }
+    }
+    loader_prefetch(world_loader(w), bases, refs, n);
+    free(bases);
+    free(refs);
+}
+
+size_t inline_load_level(World *w, size_t *media_from)
+{
+    Scene *s = world_scene(w);
+    Node **todo = NULL;
+    size_t ntodo = 0, cap = 0;
+    for (size_t id = 0; id < s->node_count; id++) {
+        Node *n = s->nodes[id];
+        if (n && !n->is_template && n->type->standard == STANDARD_Inline && !n->inlined &&
+            GROW(todo, cap, ntodo + 1, 16))
+            todo[ntodo++] = n;
+    }
+    size_t before = s->node_count;
+    prefetch(w, todo, ntodo, *media_from);
+    *media_from = before;
+    size_t done = 0;
+    bool full = false;
+    for (; done < ntodo; done++) {
+        Value *kids = malloc(sizeof *kids);
+        if (!kids)
+            break;
+        value_init(kids, VT_MFNode);
+        if (s->node_count <= INLINE_MAX_NODES)
+            read_inline(w, todo[done], kids);
+        else if (!full) { /* said once, for the level */
+            full = true;
+            char why[160];
+            snprintf(why, sizeof why, "not read, nor the %zu other Inlines waiting: the world holds more than %d nodes",
+                     ntodo - done - 1, INLINE_MAX_NODES);
+            const Value *urls = &todo[done]->values[F_Inline_url];
+            warn(w, todo[done], urls->u.mf.count ? ((char **)urls->u.mf.data)[0] : "", why);
+        }
+        /* read or not, it is done: an empty group (6.25: "an Inline with
+         * an empty URL does nothing") */
+        todo[done]->inlined = kids;
+    }
+    free(todo);
+    if (done)
+        world_adopt(w);
+    return done;
+}
+
+void inline_load_all(World *w)
+{
+    size_t media_from = 0;
+    while (inline_load_level(w, &media_from))
+        ;
+}
+
+/* 6.25 set_url: the new file replaces the children. */
+static bool inline_event_in(World *w, Node *n, int field, const Value *v)
+{
+    if (field != F_Inline_url)
+        return false;
+    world_set_field(w, n, field, v);
+    Value *old = n->inlined;
+    n->inlined = NULL;
+    inline_load_all(w);
+    if (old) {
+        world_release(w, (Node *const *)old->u.mf.data, old->u.mf.count);
+        value_free(old);
+        free(old);
+    }
+    return true;
+}
+
+const NodeBehaviour inline_behaviour = { .event_in = inline_event_in };
