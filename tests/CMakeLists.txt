@@ -103,6 +103,8 @@ add_test(NAME net_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/net/net_check.sh
 set_tests_properties(net_check PROPERTIES
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/render/lsan.supp")
 
+add_test(NAME corpus_inlines COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus_inlines.sh $<TARGET_FILE:vrml> ${CORPUS})
+
 # The player (vrml-play) in a window under Xvfb: its --timeline snapshots
 # against snap's, byte for byte; a session driven by xdotool, recorded and
 # replayed (skipped without xdotool); its refusals. One Xvfb at a time;
