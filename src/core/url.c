@@ -301,7 +301,8 @@ static char *join_local(const char *base, const char *path, size_t plen)
     char *out = malloc(dlen + plen + 1);
     if (!out)
         return NULL;
-    memcpy(out, base, dlen);
+    if (dlen)
+        memcpy(out, base, dlen);
     memcpy(out + dlen, path, plen);
     out[dlen + plen] = '\0';
     normalize_local(out);

@@ -35,7 +35,7 @@ static bool open_network(UrlLoader *u)
         if (u->fetcher)
             return true;
     }
-    snprintf(u->net_why, sizeof u->net_why, "cannot load the network library %s: %s", NET_LIBRARY_NAME, why);
+    snprintf(u->net_why, sizeof u->net_why, "cannot load the network library %s: %.230s", NET_LIBRARY_NAME, why);
     u->net_failed = true;
     return false;
 }
