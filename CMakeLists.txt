@@ -66,7 +66,8 @@ target_compile_definitions(vrml_core PRIVATE VRML_PLUGIN_DIR="${CMAKE_BINARY_DIR
 # world's first network URL (src/net/net_fetch.h), so that runs on local
 # files never load curl and its TLS libraries.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(CURL REQUIRED IMPORTED_TARGET libcurl)
+# 7.85: CURLOPT_PROTOCOLS_STR, the sandbox's protocol limit
+pkg_check_modules(CURL REQUIRED IMPORTED_TARGET libcurl>=7.85)
 add_library(vrml_net_curl SHARED src/net/curl_fetch.c src/net/http_cache.c)
 set_target_properties(vrml_net_curl PROPERTIES C_VISIBILITY_PRESET hidden)
 target_link_libraries(vrml_net_curl PRIVATE PkgConfig::CURL)

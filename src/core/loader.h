@@ -23,6 +23,8 @@ typedef struct {
     char *data;       /* or the bytes themselves (malloc'd, size of them) */
     size_t size;
     char *fragment;   /* the "#name" part, without '#'; NULL when none */
+    long long max_size; /* bytes it may hold once gunzipped (a download's
+                           cap, --max-fetch); 0: the parser's own bound */
 } Resource;
 
 typedef struct Loader Loader;

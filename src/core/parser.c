@@ -280,12 +280,12 @@ bool parse_statements(Parser *P, StatementList *out, bool in_body, const char *w
 }
 
 static Scene *parse_source(const Registry *reg, const Loader *loader, const char *name, Source *src,
-                           DiagList *diags, const LoadChain *parent, int nesting, bool fragment)
+                           DiagList *diags, const LoadChain *parent, int nesting, bool fragment, long long limit)
 {
     Scene *scene = scene_new(reg, name);
     Parser P;
     memset(&P, 0, sizeof P);
-    if (!scene || !lex_init(&P.lx, source_read, src, name, diags, PARSE_MAX_INPUT)) {
+    if (!scene || !lex_init(&P.lx, source_read, src, name, diags, limit)) {
         diag_add(diags, DIAG_ERROR, name, 1, 1, "out of memory");
         lex_free(&P.lx);
         scene_free(scene);
@@ -333,7 +333,9 @@ Scene *parse_resource_chained(const Registry *reg, const Loader *loader, const R
         diag_add(diags, DIAG_ERROR, res->url, 1, 1, "%s", err);
         return NULL;
     }
-    Scene *s = parse_source(reg, loader, res->url, src, diags, chain, nesting, false);
+    /* a download's cap holds for what it inflates to (issue 11) */
+    long long limit = res->max_size > 0 && res->max_size < PARSE_MAX_INPUT ? res->max_size : PARSE_MAX_INPUT;
+    Scene *s = parse_source(reg, loader, res->url, src, diags, chain, nesting, false, limit);
     source_close(src);
     return s;
 }
@@ -370,7 +372,7 @@ Scene *vrml_parse_text(const Registry *reg, const char *name, const char *data, 
         diag_add(diags, DIAG_ERROR, name, 1, 1, "out of memory");
         return NULL;
     }
-    Scene *s = parse_source(reg, options_loader(opt), name, src, diags, NULL, 0, opt && opt->fragment);
+    Scene *s = parse_source(reg, options_loader(opt), name, src, diags, NULL, 0, opt && opt->fragment, PARSE_MAX_INPUT);
     source_close(src);
     return s;
 }

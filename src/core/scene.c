@@ -329,10 +329,16 @@ const SceneFile *scene_node_file(const Scene *s, const Node *n)
 {
     while (n->owner)
         n = n->owner;
-    const SceneFile *file = NULL;
-    for (size_t k = 0; k < s->file_count && s->files[k].first_id <= n->id; k++)
-        file = s->files[k].url ? &s->files[k] : NULL;
-    return file;
+    /* the last file from before n: files are in id order */
+    size_t lo = 0, hi = s->file_count;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (s->files[mid].first_id <= n->id)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo && s->files[lo - 1].url ? &s->files[lo - 1] : NULL;
 }
 
 const char *scene_node_url(const Scene *s, const Node *n)

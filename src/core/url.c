@@ -213,8 +213,8 @@ static int hex_value(char c)
     return -1;
 }
 
-/* %XX decoded in place. */
-static void percent_decode(char *s)
+/* %XX decoded in place; the length decoded (a %00 is a byte too). */
+static size_t percent_decode(char *s)
 {
     char *o = s;
     for (const char *p = s; *p; p++) {
@@ -227,6 +227,7 @@ static void percent_decode(char *s)
         }
     }
     *o = '\0';
+    return (size_t)(o - s);
 }
 
 char *url_local_path(const char *url)
@@ -286,6 +287,8 @@ static void normalize_local(char *path)
     }
     if (out > start && !folder)
         out--;
+    if (out == path && len) /* "." or "a/..": the folder itself */
+        *out++ = '.';
     *out = '\0';
     free(copy);
 }
@@ -324,7 +327,12 @@ char *url_resolve(const char *base, const char *ref, char **fragment)
         memcpy(r, ref, rlen);
         r[rlen] = '\0';
         bool network_base = base && url_kind(base) == URL_HTTP;
-        if (kind == URL_HTTP || (kind == URL_LOCAL && network_base))
+        /* a one-letter scheme is a drive letter in a file's world, but
+         * in a network world a scheme, as RFC 3986 has it ("g:h") */
+        bool one_letter = ((r[0] | 32) >= 'a' && (r[0] | 32) <= 'z') && r[1] == ':';
+        if (network_base && kind == URL_LOCAL && one_letter)
+            out = str_dup(r);
+        else if (kind == URL_HTTP || (kind == URL_LOCAL && network_base))
             out = resolve_network(network_base ? base : r, r);
         else if (kind == URL_FILE) {
             char *p = url_local_path(r);
@@ -378,13 +386,13 @@ bool url_data_decode(const char *url, char **data, size_t *size, char *why, size
         snprintf(why, whyn, "out of memory");
         return false;
     }
-    percent_decode(text);
+    size_t n = percent_decode(text);
     if (!base64) {
-        *size = strlen(text);
+        *size = n;
         *data = text;
         return true;
     }
-    size_t n = strlen(text), o = 0;
+    size_t o = 0;
     unsigned acc = 0;
     int bits = 0;
     for (size_t k = 0; k < n; k++) {

@@ -4,6 +4,7 @@
 #include "plugin.h"
 #include "url.h"
 
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -120,13 +121,54 @@ static void fetch_new(UrlLoader *u, char *const *urls, size_t n)
     free(batch);
 }
 
+/* The name a data: URL's resource goes by (in diagnostics, and as the
+ * base of what it names): itself when short, else its start and a hash
+ * of all of it, so that two are never taken for one file. */
+static char *data_name(const char *url)
+{
+    char buf[96];
+    size_t n = strlen(url);
+    if (n <= 64)
+        return str_dup(url);
+    uint64_t h = 0xcbf29ce484222325u; /* FNV-1a */
+    for (size_t k = 0; k < n; k++)
+        h = (h ^ (unsigned char)url[k]) * 0x100000001b3u;
+    snprintf(buf, sizeof buf, "%.48s...(%016llx)", url, (unsigned long long)h);
+    return str_dup(buf);
+}
+
+/* The base that stands for base: a data: resource's is the base of the
+ * file that named it (what it names resolves against that, and is
+ * sandboxed as that file's, issue 11); NULL for a data: URL given as the
+ * world itself. */
+static const char *effective_base(const UrlLoader *u, const char *base)
+{
+    if (!base || url_kind(base) != URL_DATA)
+        return base;
+    const char *referrer = name_map_get(&u->data_referrers, base);
+    return referrer && referrer[0] ? referrer : NULL;
+}
+
+/* Remembers the base of the file that named the data: resource name. */
+static bool remember_referrer(UrlLoader *u, const char *name, const char *base)
+{
+    char *copy = str_dup(base ? base : "");
+    if (!copy || !GROW(u->referrers, u->referrers_cap, u->nreferrers + 1, 8) ||
+        !name_map_put(&u->data_referrers, name, copy)) {
+        free(copy);
+        return false;
+    }
+    u->referrers[u->nreferrers++] = copy;
+    return true;
+}
+
 static void prefetch(const Loader *l, const char *const *bases, const char *const *refs, size_t n)
 {
     UrlLoader *u = l->user;
     char **urls = calloc(n ? n : 1, sizeof *urls);
     size_t count = 0;
     for (size_t k = 0; urls && k < n; k++) {
-        char *fragment = NULL, *url = url_resolve(bases[k], refs[k], &fragment);
+        char *fragment = NULL, *url = url_resolve(effective_base(u, bases[k]), refs[k], &fragment);
         free(fragment);
         if (url && url_kind(url) == URL_HTTP)
             urls[count++] = url;
@@ -140,18 +182,11 @@ static void prefetch(const Loader *l, const char *const *bases, const char *cons
     free(urls);
 }
 
-/* A short name for a data: URL in diagnostics. */
-static char *data_name(const char *url)
-{
-    char buf[72];
-    snprintf(buf, sizeof buf, strlen(url) > 60 ? "%.57s..." : "%s", url);
-    return str_dup(buf);
-}
-
 static bool load(const Loader *l, const char *base, const char *ref, Resource *out, char *why, size_t whyn)
 {
     UrlLoader *u = l->user;
     memset(out, 0, sizeof *out);
+    base = effective_base(u, base);
     char *url = url_resolve(base, ref, &out->fragment);
     if (!url) {
         snprintf(why, whyn, "out of memory");
@@ -161,7 +196,10 @@ static bool load(const Loader *l, const char *base, const char *ref, Resource *o
     UrlKind kind = url_kind(url);
     bool ok = !refused(base, url, kind, why, whyn);
     if (ok && kind == URL_DATA) {
-        ok = url_data_decode(url, &out->data, &out->size, why, whyn) && (out->url = data_name(url));
+        ok = url_data_decode(url, &out->data, &out->size, why, whyn) && (out->url = data_name(url)) &&
+             remember_referrer(u, out->url, base);
+        if (!ok && out->data)
+            snprintf(why, whyn, "out of memory");
     } else if (ok && kind == URL_HTTP) {
         fetch_new(u, &url, 1);
         const NetRequest *r = name_map_get(&u->fetched, url);
@@ -172,6 +210,7 @@ static bool load(const Loader *l, const char *base, const char *ref, Resource *o
             snprintf(why, whyn, "%s", r->why);
         else
             ok = (out->path = str_dup(r->path)) && (out->url = str_dup(r->final_url));
+        out->max_size = u->opt.net.max_bytes;
     } else if (ok) {
         ok = (out->path = url_local_path(url)) && (out->url = str_dup(out->path));
         if (!ok)
@@ -192,6 +231,7 @@ bool url_loader_init(UrlLoader *u, const UrlOptions *o)
     u->opt.net.cache_dir = u->cache_dir;
     u->loader = (Loader){ .load = load, .prefetch = prefetch, .user = u };
     name_map_init(&u->fetched);
+    name_map_init(&u->data_referrers);
     return true;
 }
 
@@ -204,6 +244,10 @@ void url_loader_free(UrlLoader *u)
     }
     free(u->requests);
     name_map_free(&u->fetched);
+    for (size_t k = 0; k < u->nreferrers; k++)
+        free(u->referrers[k]);
+    free(u->referrers);
+    name_map_free(&u->data_referrers);
     if (u->fetcher)
         u->api->close(u->fetcher);
     free(u->cache_dir);

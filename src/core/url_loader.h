@@ -5,8 +5,9 @@
  * (4.5.5); other protocols are refused by name.
  *
  * The sandbox: what a file from the network names may come from the
- * network only (never file: or a local path); at most max_downloads
- * fetches for a world. A URL is fetched once per loader: every later
+ * network only (never file: or a local path); a data: resource counts
+ * as the file that named it (its relative URLs resolve against that
+ * file's too); at most max_downloads fetches for a world. A URL is fetched once per loader: every later
  * load of it gets the same bytes (snap and trace stay deterministic
  * whatever the server does meanwhile). */
 #ifndef VRML_URL_LOADER_H
@@ -34,6 +35,10 @@ typedef struct UrlLoader {
     NetRequest **requests;  /* every one, to free */
     size_t nrequests, requests_cap;
     long downloads;         /* fetches asked of the network library */
+    NameMap data_referrers; /* a data: resource's name -> the base of the
+                               file that named it ("": none) */
+    char **referrers;       /* those bases, to free */
+    size_t nreferrers, referrers_cap;
 } UrlLoader;
 
 /* The defaults of issue 11: 100 MB a download, 30 s, 5 redirects, 10,000

@@ -9,7 +9,7 @@
 #include <stdlib.h>
 
 int world_load_urls(World *w, const Loader *loader, const char *base, const Value *urls, Value *roots, char **url,
-                    void (*warn)(void *user, const char *url, const char *why), void *user)
+                    size_t *which, void (*warn)(void *user, const char *url, const char *why), void *user)
 {
     char *const *u = urls->u.mf.data;
     Scene *scene = world_scene(w);
@@ -39,6 +39,8 @@ int world_load_urls(World *w, const Loader *loader, const char *base, const Valu
         }
         if (!scene_absorb(scene, from, roots))
             return -1;
+        if (which)
+            *which = k;
         world_adopt(w);
         return 1;
     }

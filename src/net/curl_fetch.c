@@ -51,6 +51,7 @@ static NetFetcher *net_open(const NetOptions *o, char *why, size_t whyn)
     }
     NetFetcher *f = calloc(1, sizeof *f);
     if (!f) {
+        curl_global_cleanup();
         snprintf(why, whyn, "out of memory");
         return NULL;
     }
@@ -63,6 +64,7 @@ static NetFetcher *net_open(const NetOptions *o, char *why, size_t whyn)
     if (!f->multi) {
         http_cache_close(&f->cache);
         free(f);
+        curl_global_cleanup();
         snprintf(why, whyn, "libcurl could not start");
         return NULL;
     }
@@ -93,13 +95,22 @@ static size_t write_body(char *data, size_t size, size_t n, void *user)
     return fwrite(data, 1, len, t->out);
 }
 
-/* A header of the last response (after redirects), or NULL. */
-static const char *header(CURL *easy, const char *name)
+/* A header of the last response (after redirects), or NULL: every line
+ * of it joined by ", " (RFC 9110 5.3), copied into buf. */
+static const char *header(CURL *easy, const char *name, char *buf, size_t n)
 {
     struct curl_header *h = NULL;
-    if (curl_easy_header(easy, name, 0, CURLH_HEADER, -1, &h) != CURLHE_OK || !h)
-        return NULL;
-    return h->value;
+    size_t used = 0;
+    buf[0] = '\0';
+    for (size_t k = 0; curl_easy_header(easy, name, k, CURLH_HEADER, -1, &h) == CURLHE_OK && h; k++) {
+        int w = snprintf(buf + used, n - used, "%s%s", k ? ", " : "", h->value);
+        if (w < 0 || (size_t)w >= n - used)
+            break;
+        used += (size_t)w;
+        if (k + 1 >= h->amount)
+            break;
+    }
+    return used ? buf : NULL;
 }
 
 /* max-age=N in a Cache-Control value; -1 when absent. */
@@ -133,9 +144,11 @@ static bool has_directive(const char *cc, const char *name)
  * no-store. */
 static bool response_meta(CURL *easy, CacheMeta *m, double now)
 {
-    const char *cc = header(easy, "Cache-Control"), *date = header(easy, "Date");
-    const char *expires = header(easy, "Expires"), *modified = header(easy, "Last-Modified");
-    const char *etag = header(easy, "ETag"), *age = header(easy, "Age");
+    char b[6][1024];
+    const char *cc = header(easy, "Cache-Control", b[0], sizeof b[0]), *date = header(easy, "Date", b[1], sizeof b[1]);
+    const char *expires = header(easy, "Expires", b[2], sizeof b[2]);
+    const char *modified = header(easy, "Last-Modified", b[3], sizeof b[3]);
+    const char *etag = header(easy, "ETag", b[4], sizeof b[4]), *age = header(easy, "Age", b[5], sizeof b[5]);
     const char *final = NULL;
     curl_easy_getinfo(easy, CURLINFO_EFFECTIVE_URL, &final);
     m->final_url = final ? strdup(final) : NULL;
@@ -238,9 +251,15 @@ static bool start(NetFetcher *f, Transfer *t)
         return false;
     }
     CURL *e = t->easy;
+    /* the sandbox first: without it, no transfer */
+    if (curl_easy_setopt(e, CURLOPT_PROTOCOLS_STR, "http,https") != CURLE_OK ||
+        curl_easy_setopt(e, CURLOPT_REDIR_PROTOCOLS_STR, "http,https") != CURLE_OK) {
+        fail(r, "this libcurl cannot be limited to http and https: nothing fetched", NULL);
+        curl_easy_cleanup(e);
+        t->easy = NULL;
+        return false;
+    }
     curl_easy_setopt(e, CURLOPT_URL, r->url);
-    curl_easy_setopt(e, CURLOPT_PROTOCOLS_STR, "http,https");
-    curl_easy_setopt(e, CURLOPT_REDIR_PROTOCOLS_STR, "http,https");
     curl_easy_setopt(e, CURLOPT_FOLLOWLOCATION, 1L);
     curl_easy_setopt(e, CURLOPT_MAXREDIRS, (long)o->max_redirects);
     curl_easy_setopt(e, CURLOPT_CONNECTTIMEOUT_MS, (long)(o->timeout * 1000));
@@ -266,6 +285,8 @@ static bool start(NetFetcher *f, Transfer *t)
     }
     if (curl_multi_add_handle(f->multi, e) != CURLM_OK) {
         fail(r, "libcurl refused the transfer", NULL);
+        curl_easy_cleanup(e);
+        t->easy = NULL;
         return false;
     }
     return true;
@@ -298,6 +319,14 @@ static void finish(NetFetcher *f, Transfer *t, CURLcode rc)
         bool store = response_meta(t->easy, &m, now);
         free(m.final_url);
         m.final_url = strdup(t->cached.final_url);
+        /* RFC 9111 4.3.4: the stored validators stay where the 304 has
+         * none; the body is the one found */
+        if (!m.etag && t->cached.etag)
+            m.etag = strdup(t->cached.etag);
+        if (!m.modified && t->cached.modified)
+            m.modified = strdup(t->cached.modified);
+        m.inode = t->cached.inode;
+        m.size = t->cached.size;
         if (store)
             http_cache_refresh(&f->cache, r->url, &m);
         from_cache(r, &t->cached_body, &t->cached);
@@ -394,6 +423,11 @@ static void net_fetch(NetFetcher *f, NetRequest *reqs, size_t n)
         }
         if (running && still)
             curl_multi_poll(f->multi, NULL, 0, 200, NULL);
+    }
+    for (size_t k = 0; k < n; k++) { /* those that never started */
+        curl_slist_free_all(ts[k].headers);
+        free(ts[k].cached_body);
+        cache_meta_free(&ts[k].cached);
     }
     free(ts);
 }

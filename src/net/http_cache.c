@@ -149,7 +149,7 @@ bool http_cache_find(HttpCache *c, const char *url, char **body, CacheMeta *meta
         return false;
     char line[8192], *v;
     bool url_matches = false, header = false;
-    unsigned long long inode = 0, size = 0;
+    unsigned long long inode = 0, size = 0; /* what the meta says */
     while (fgets(line, sizeof line, f)) {
         if (strcmp(line, "vrml-cache 1\n") == 0)
             header = true;
@@ -181,23 +181,31 @@ bool http_cache_find(HttpCache *c, const char *url, char **body, CacheMeta *meta
         cache_meta_free(meta);
         return false;
     }
+    meta->inode = inode;
+    meta->size = size;
     return true;
 }
 
 FILE *http_cache_begin(HttpCache *c, char **tmp)
 {
     char buf[4200];
-    snprintf(buf, sizeof buf, "%s/tmp-%ld-%u", c->dir, (long)getpid(), c->counter++);
-    *tmp = strdup(buf);
-    return *tmp ? fopen(*tmp, "wb") : NULL;
+    snprintf(buf, sizeof buf, "%s/tmp-%ld-XXXXXX", c->dir, (long)getpid());
+    int fd = mkstemp(buf); /* a name no other process has */
+    *tmp = fd >= 0 ? strdup(buf) : NULL;
+    FILE *f = *tmp ? fdopen(fd, "wb") : NULL;
+    if (!f && fd >= 0) {
+        close(fd);
+        unlink(buf);
+        free(*tmp);
+        *tmp = NULL;
+    }
+    return f;
 }
 
-/* Writes the meta file of url for the body at body (renamed already). */
-static bool write_meta(HttpCache *c, const char *url, const char *body, const CacheMeta *m)
+/* Writes the meta file of url for the body m names (inode, size): one
+ * another writer renamed in meanwhile does not match it. */
+static bool write_meta(HttpCache *c, const char *url, const CacheMeta *m)
 {
-    struct stat st;
-    if (stat(body, &st) != 0)
-        return false;
     char *tmp = NULL, *final = entry_path(c, url, ".meta");
     FILE *f = http_cache_begin(c, &tmp);
     bool ok = f && final;
@@ -208,7 +216,7 @@ static bool write_meta(HttpCache *c, const char *url, const char *body, const Ca
             fprintf(f, "etag %s\n", m->etag);
         if (m->modified)
             fprintf(f, "modified %s\n", m->modified);
-        fprintf(f, "inode %llu\nsize %llu\n", (unsigned long long)st.st_ino, (unsigned long long)st.st_size);
+        fprintf(f, "inode %llu\nsize %llu\n", m->inode, m->size);
     }
     if (f)
         ok = fclose(f) == 0 && ok;
@@ -240,20 +248,21 @@ bool http_cache_commit(HttpCache *c, const char *url, const char *tmp, const Cac
         return true;
     }
     *body = entry_path(c, url, ".body");
-    if (!*body || rename(tmp, *body) != 0) {
+    struct stat st; /* the inode stays through the rename */
+    if (!*body || stat(tmp, &st) != 0 || rename(tmp, *body) != 0) {
         unlink(tmp);
         free(*body);
         *body = NULL;
         return false;
     }
-    write_meta(c, url, *body, meta); /* without it the body is a miss */
+    CacheMeta m = *meta;
+    m.inode = (unsigned long long)st.st_ino;
+    m.size = (unsigned long long)st.st_size;
+    write_meta(c, url, &m); /* without it the body is a miss */
     return true;
 }
 
 bool http_cache_refresh(HttpCache *c, const char *url, const CacheMeta *meta)
 {
-    char *body = entry_path(c, url, ".body");
-    bool ok = body && write_meta(c, url, body, meta);
-    free(body);
-    return ok;
+    return write_meta(c, url, meta);
 }

@@ -18,7 +18,6 @@ typedef struct {
     char *dir;          /* malloc'd */
     bool readable;      /* false for --no-cache's private folder */
     bool remove_at_end; /* a folder of our own: removed with its files */
-    unsigned counter;   /* temporary file names */
     char **own;         /* bodies kept apart (no-store): removed at the end */
     size_t nown;
 } HttpCache;
@@ -28,6 +27,7 @@ typedef struct {
     char *etag, *modified;  /* validators; NULL when none */
     double stored;          /* seconds since 1970 */
     double fresh_until;     /* seconds since 1970; < stored: stale now */
+    unsigned long long inode, size; /* the body it is for (http_cache_find) */
 } CacheMeta;
 
 /* The cache in dir (NULL: the user's), made if missing; or, with
@@ -45,7 +45,8 @@ FILE *http_cache_begin(HttpCache *c, char **tmp);
  * process, under a name of its own. */
 bool http_cache_commit(HttpCache *c, const char *url, const char *tmp, const CacheMeta *meta, bool store,
                        char **body);
-/* A revalidated entry (HTTP 304): its meta replaced. */
+/* A revalidated entry (HTTP 304): its meta replaced, for the body
+ * http_cache_find found (meta's inode and size). */
 bool http_cache_refresh(HttpCache *c, const char *url, const CacheMeta *meta);
 void cache_meta_free(CacheMeta *m);
 

@@ -3,8 +3,10 @@
 
 #include "../events/world_load.h"
 #include "catalog.h"
+#include "inline.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 typedef struct {
@@ -18,6 +20,37 @@ static void anchor_warning(void *user, const char *url, const char *why)
     char what[900];
     snprintf(what, sizeof what, "Anchor: '%s': %s", url, why);
     world_warn_at(f->w, f->anchor, what);
+}
+
+/* The Viewpoint DEF'd name among the nodes under roots, depth first. */
+static Node *find_named(Node *n, const char *name, bool *seen, size_t count, int depth)
+{
+    if (!n || n->id >= count || seen[n->id] || depth > 1000)
+        return NULL;
+    seen[n->id] = true;
+    if (n->name && strcmp(n->name, name) == 0 && n->type->standard == STANDARD_Viewpoint)
+        return n;
+    for (int f = 0; f < n->type->field_count; f++) {
+        const Value *v = &n->values[f];
+        Node *const *ns = v->type == VT_MFNode ? v->u.mf.data : v->type == VT_SFNode ? &v->u.node : NULL;
+        size_t nn = v->type == VT_MFNode ? v->u.mf.count : v->type == VT_SFNode;
+        for (size_t k = 0; ns && k < nn; k++) {
+            Node *found = find_named(ns[k], name, seen, count, depth + 1);
+            if (found)
+                return found;
+        }
+    }
+    return NULL;
+}
+
+static Node *named_viewpoint(const Scene *s, const Value *roots, const char *name)
+{
+    bool *seen = calloc(s->node_count + 1, sizeof *seen);
+    Node *found = NULL;
+    for (size_t k = 0; seen && !found && k < roots->u.mf.count; k++)
+        found = find_named(((Node **)roots->u.mf.data)[k], name, seen, s->node_count, 0);
+    free(seen);
+    return found;
 }
 
 Node *anchor_follow(World *w, Node *anchor)
@@ -41,15 +74,27 @@ Node *anchor_follow(World *w, Node *anchor)
     Value roots;
     Scene *s = world_scene(w);
     /* 4.5.3: relative to the file the Anchor is written in */
-    int got = world_load_urls(w, world_loader(w), scene_node_url(s, anchor), urls, &roots, NULL, anchor_warning, &fw);
+    size_t which = 0;
+    int got = world_load_urls(w, world_loader(w), scene_node_url(s, anchor), urls, &roots, NULL, &which,
+                              anchor_warning, &fw);
     if (got < 0)
         anchor_warning(&fw, u[0], "out of memory");
     if (got <= 0)
         return NULL;
+    /* 6.2: "world.wrl#Name": that Viewpoint of the new world is bound
+     * in place of its first */
+    const char *hash = strchr(u[which], '#');
+    Node *named = hash ? named_viewpoint(s, &roots, hash + 1) : NULL;
+    if (hash && !named)
+        anchor_warning(&fw, u[which], "no Viewpoint of that name in the world it names: its first is bound");
     Node *first[BIND_KINDS] = { NULL };
-    if (!world_replace_roots(w, &roots, first))
+    if (!world_replace_roots(w, &roots, first)) {
         anchor_warning(&fw, u[0], "out of memory");
-    else
+    } else {
+        if (named) {
+            first[BIND_VIEWPOINT] = named;
+            world_request_jump(w, named);
+        }
         for (int k = 0; k < BIND_KINDS; k++)
             if (first[k]) {
                 Value on = { .type = VT_SFBool, .u.b = true };
@@ -57,6 +102,8 @@ Node *anchor_follow(World *w, Node *anchor)
                 if (field >= 0)
                     world_send(w, first[k], field, &on, world_now(w));
             }
+        inline_load_all(w); /* the new world's Inlines */
+    }
     value_free(&roots);
     return first[BIND_VIEWPOINT];
 }

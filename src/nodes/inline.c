@@ -3,6 +3,7 @@
 
 #include "../core/alloc.h"
 #include "../core/parser.h"
+#include "../core/url.h"
 #include "behaviours.h"
 #include "catalog.h"
 
@@ -17,6 +18,19 @@ static void warn(World *w, const Node *n, const char *url, const char *why)
     world_warn_at(w, n, what);
 }
 
+/* Whether a and b name one file: "./w.wrl" is "w.wrl" (the world's own
+ * name is as the command line gave it). */
+static bool same_file(const char *a, const char *b)
+{
+    char *fa = NULL, *fb = NULL, *na = url_resolve(NULL, a, &fa), *nb = url_resolve(NULL, b, &fb);
+    bool same = na && nb ? strcmp(na, nb) == 0 : strcmp(a, b) == 0;
+    free(na);
+    free(nb);
+    free(fa);
+    free(fb);
+    return same;
+}
+
 /* How many Inlines hold n's file, and whether url is one of the files on
  * the way up (n's own included): a cycle. */
 static int depth_of(const Scene *s, const Node *n, const char *url, bool *cycle)
@@ -24,7 +38,7 @@ static int depth_of(const Scene *s, const Node *n, const char *url, bool *cycle)
     int depth = 0;
     *cycle = false;
     for (const Node *at = n; at; depth++) {
-        *cycle = *cycle || (url && strcmp(scene_node_url(s, at), url) == 0);
+        *cycle = *cycle || (url && same_file(scene_node_url(s, at), url));
         const SceneFile *file = scene_node_file(s, at);
         at = file ? file->inliner : NULL;
         if (depth > INLINE_MAX_DEPTH)
@@ -151,13 +165,14 @@ size_t inline_load_level(World *w, size_t *media_from)
         if (!kids)
             break;
         value_init(kids, VT_MFNode);
-        if (s->node_count <= INLINE_MAX_NODES)
+        if (s->node_count <= INLINE_MAX_NODES && s->file_count <= INLINE_MAX_FILES)
             read_inline(w, todo[done], kids);
         else if (!full) { /* said once, for the level */
             full = true;
-            char why[160];
-            snprintf(why, sizeof why, "not read, nor the %zu other Inlines waiting: the world holds more than %d nodes",
-                     ntodo - done - 1, INLINE_MAX_NODES);
+            char why[200];
+            snprintf(why, sizeof why,
+                     "not read, nor the %zu other Inlines waiting: the world holds more than %d nodes or %d files",
+                     ntodo - done - 1, INLINE_MAX_NODES, INLINE_MAX_FILES);
             const Value *urls = &todo[done]->values[F_Inline_url];
             warn(w, todo[done], urls->u.mf.count ? ((char **)urls->u.mf.data)[0] : "", why);
         }

@@ -15,6 +15,7 @@
 
 #define INLINE_MAX_DEPTH 32          /* Inlines within Inlines */
 #define INLINE_MAX_NODES 1000000     /* nodes a world may hold through them */
+#define INLINE_MAX_FILES 10000       /* files a world reads for them */
 
 /* Reads every Inline of the world not read yet, then those the files
  * read hold, level by level, each level's URLs (and its textures',

@@ -231,7 +231,7 @@ static void load_warning(void *user, const char *url, const char *why)
 static int load_world(ScriptNode *sn, const char *what, const Value *urls, Value *roots, char **url)
 {
     LoadWarn lw = { sn, what };
-    return world_load_urls(world_of(sn), sn->host->opt.loader, sn->base_url, urls, roots, url, load_warning, &lw);
+    return world_load_urls(world_of(sn), sn->host->opt.loader, sn->base_url, urls, roots, url, NULL, load_warning, &lw);
 }
 
 /* 4.12.10.9: the nodes go to the named MFNode eventIn when the call
