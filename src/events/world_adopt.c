@@ -266,6 +266,9 @@ static void release_requested(World *w)
     w->nreleasing = w->releasing_cap = 0;
     world_release(w, nodes, n);
     free(nodes);
+    /* what something took up meanwhile stays, and runs again */
+    for (size_t k = 0; k < w->nrt; k++)
+        w->rt[k].leaving = false;
 }
 
 void world_release(World *w, Node *const *nodes, size_t n)
@@ -281,6 +284,15 @@ void world_release(World *w, Node *const *nodes, size_t n)
         }
         memcpy(w->releasing + w->nreleasing, nodes, n * sizeof *nodes);
         w->nreleasing += n;
+        /* what would go with them, as things stand, is out of the world
+         * already for the time-dependent nodes' phase (an Inline's old
+         * TimeSensor does not run once set_url replaced it, 6.25) */
+        bool *gone = calloc(w->scene->node_count + 1, sizeof *gone);
+        if (gone && release_set(w, nodes, n, gone))
+            for (size_t k = 0; k < w->scene->node_count; k++)
+                if (gone[k] && k < w->nrt)
+                    w->rt[k].leaving = true;
+        free(gone);
         return;
     }
     size_t count = w->scene->node_count;

@@ -31,6 +31,8 @@ typedef struct {
     uint32_t serial;         /* N of Type#N */
     bool adopted;            /* labels, links and ticks set up */
     bool inited;             /* its behaviour's init ran */
+    bool leaving;            /* to be let go when the tick ends: it
+                                ticks no more (world_release) */
 } NodeRt;
 
 typedef struct {
