@@ -56,7 +56,8 @@ add_library(vrml_core STATIC
   src/core/value.c
   src/core/value_print.c
   src/core/writer.c)
-target_link_libraries(vrml_core PUBLIC ZLIB::ZLIB m ${CMAKE_DL_LIBS})
+find_package(Threads REQUIRED)
+target_link_libraries(vrml_core PUBLIC ZLIB::ZLIB m ${CMAKE_DL_LIBS} Threads::Threads)
 # where plugin.h looks last for the libraries it opens (the sanitizers'
 # dlopen ignores the run path)
 target_compile_definitions(vrml_core PRIVATE VRML_PLUGIN_DIR="${CMAKE_BINARY_DIR}")

@@ -118,7 +118,8 @@ add_test(NAME play_record COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/play_record
          $<TARGET_FILE:vrml-play> $<TARGET_FILE:vrml-snap> $<TARGET_FILE:vrml>)
 add_test(NAME play_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/play_errors.sh
          $<TARGET_FILE:vrml> $<TARGET_FILE:vrml-play> ${PROJECT_SOURCE_DIR}/worlds/animated_lights.wrl)
-set_tests_properties(play_timeline play_record play_errors PROPERTIES
+add_test(NAME play_inlines COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/net/play_inlines.sh $<TARGET_FILE:vrml-play>)
+set_tests_properties(play_timeline play_record play_errors play_inlines PROPERTIES
   LABELS window RESOURCE_LOCK xvfb SKIP_RETURN_CODE 77
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/render/lsan.supp")
 

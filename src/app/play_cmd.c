@@ -77,10 +77,12 @@ typedef struct {
     const char *path;
     Scene *scene;
     World *w;
-    /* Inlines read a level a frame in real time (inline_load_level) */
+    /* Inlines in real time: a level's files fetched in the background
+     * while frames go on, then read between two frames */
     bool loading;
     int level;
-    size_t media_from;
+    size_t media_from, level_end; /* inline_prefetch_level's */
+    UrlLoader *loader;
     Unimplemented *missing;
     Window *win;
     Headless h;
@@ -317,7 +319,11 @@ static void update_title(Player *p)
                      desc ? desc : "");
     if (n >= 0 && (size_t)n < sizeof title && status && *status)
         n += snprintf(title + n, sizeof title - (size_t)n, " \u2014 %s", status);
-    if (n >= 0 && (size_t)n < sizeof title && p->loading)
+    size_t fetching = p->loading ? url_loader_fetching(p->loader) : 0;
+    if (n >= 0 && (size_t)n < sizeof title && p->loading && fetching)
+        n += snprintf(title + n, sizeof title - (size_t)n, " \u2014 loading Inlines (level %d): %zu file%s\u2026",
+                      p->level + 1, fetching, fetching == 1 ? "" : "s");
+    else if (n >= 0 && (size_t)n < sizeof title && p->loading)
         n += snprintf(title + n, sizeof title - (size_t)n, " \u2014 loading Inlines (level %d)\u2026", p->level + 1);
     take_script_messages(p);
     if (p->message[0] && seconds_of(CLOCK_MONOTONIC) > p->message_until)
@@ -376,6 +382,24 @@ static void screenshot(Player *p)
     note(p, text);
 }
 
+/* Between two frames: the next level of Inlines asked for, or, once its
+ * files are in, read. */
+static void load_some(Player *p)
+{
+    if (!p->level_end) {
+        p->level_end = inline_prefetch_level(p->w, &p->media_from);
+        p->loading = p->level_end > 0;
+        /* what the world reads later (set_url, Anchor) is read at once */
+        url_loader_set_background(p->loader, p->loading);
+    } else if (!url_loader_fetching(p->loader)) {
+        size_t first = p->scene->node_count;
+        inline_read_level(p->w, p->level_end);
+        unimplemented_warn(p->missing, p->scene, first, MISSING_ANY, &p->runtime);
+        p->level_end = 0;
+        p->level++;
+    }
+}
+
 /* Real time: a frame is the window's input, one tick at the wall clock's
  * time, the frame drawn and shown, until Esc, Q or the window closes. */
 static int run_real_time(Player *p, RealClock *clock)
@@ -415,12 +439,8 @@ static int run_real_time(Player *p, RealClock *clock)
         }
         update_title(p);
         window_swap(p->win);
-        if (p->loading) { /* the next level of Inlines, after a frame without it */
-            size_t first = p->scene->node_count;
-            p->loading = inline_load_level(p->w, &p->media_from) > 0;
-            unimplemented_warn(p->missing, p->scene, first, MISSING_ANY, &p->runtime);
-            p->level++;
-        }
+        if (p->loading)
+            load_some(p);
     }
     /* the end state, as the replay's last image */
     record_line(p, "snap");
@@ -657,6 +677,8 @@ int cmd_play(const Registry *reg, int argc, char **argv)
     else
         world_set_loader(p.w, &loader.loader);
     p.loading = !timeline_path;
+    p.loader = &loader;
+    url_loader_set_background(&loader, p.loading);
     if (timeline_path) {
         if (!timeline_load(timeline_path, p.w, &tl, &diags)) {
             diag_print(&diags, stderr);

@@ -4,6 +4,7 @@
 #include "plugin.h"
 #include "url.h"
 
+#include <pthread.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -67,24 +68,28 @@ static void request_free(NetRequest *r)
     free(r->final_url);
 }
 
-/* The requests for urls not fetched yet, fetched together. */
-static void fetch_new(UrlLoader *u, char *const *urls, size_t n)
+/* A batch for the urls not fetched yet (each once, copied): those past
+ * the download cap, or all when the network library cannot be had, get
+ * their reason and go last; *asked are the first ones, for the network. */
+static NetRequest *prepare(UrlLoader *u, char *const *urls, size_t n, size_t *count, size_t *asked)
 {
     NetRequest *batch = calloc(n ? n : 1, sizeof *batch);
-    size_t count = 0;
-    if (!batch)
-        return;
-    for (size_t k = 0; k < n; k++) {
-        if (name_map_get(&u->fetched, urls[k]))
+    NameMap seen;
+    name_map_init(&seen);
+    *count = *asked = 0;
+    for (size_t k = 0; batch && k < n; k++) {
+        if (name_map_get(&u->fetched, urls[k]) || name_map_get(&seen, urls[k]))
             continue;
-        bool again = false;
-        for (size_t j = 0; j < count && !again; j++)
-            again = strcmp(batch[j].url, urls[k]) == 0;
-        if (!again)
-            batch[count++].url = urls[k];
+        char *copy = str_dup(urls[k]);
+        if (!copy || !name_map_put(&seen, urls[k], copy)) {
+            free(copy);
+            continue;
+        }
+        batch[(*count)++].url = copy;
     }
-    bool network = count && open_network(u);
-    for (size_t k = 0; k < count; k++) {
+    name_map_free(&seen);
+    bool network = *count && open_network(u);
+    for (size_t k = 0; k < *count; k++) {
         NetRequest *r = &batch[k];
         if (!network)
             memcpy(r->why, u->net_why, sizeof r->why);
@@ -94,31 +99,102 @@ static void fetch_new(UrlLoader *u, char *const *urls, size_t n)
             u->downloads++;
         r->ok = false;
     }
-    /* those within the cap go to the network at once */
-    size_t asked = 0;
-    for (size_t k = 0; network && k < count; k++)
+    for (size_t k = 0; network && k < *count; k++)
         if (!batch[k].why[0]) {
-            NetRequest t = batch[asked];
-            batch[asked++] = batch[k];
+            NetRequest t = batch[*asked];
+            batch[(*asked)++] = batch[k];
             batch[k] = t;
         }
-    if (asked)
-        u->api->fetch(u->fetcher, batch, asked);
+    return batch;
+}
+
+/* The batch's results join the table (but for a URL fetched meanwhile:
+ * the first answer stays, so every load sees the same bytes). */
+static void store(UrlLoader *u, NetRequest *batch, size_t count)
+{
     for (size_t k = 0; k < count; k++) {
         NetRequest *keep = malloc(sizeof *keep);
-        char *url = str_dup(batch[k].url);
-        if (!keep || !url || !GROW(u->requests, u->requests_cap, u->nrequests + 1, 16) ||
-            !name_map_put(&u->fetched, url, keep)) {
+        if (!keep || name_map_get(&u->fetched, batch[k].url) ||
+            !GROW(u->requests, u->requests_cap, u->nrequests + 1, 16) ||
+            !name_map_put(&u->fetched, batch[k].url, keep)) {
             free(keep);
-            free(url);
+            free((char *)batch[k].url);
             request_free(&batch[k]);
             continue;
         }
         *keep = batch[k];
-        keep->url = url;
         u->requests[u->nrequests++] = keep;
     }
     free(batch);
+}
+
+/* The requests for urls not fetched yet, fetched together, now. */
+static void fetch_new(UrlLoader *u, char *const *urls, size_t n)
+{
+    size_t count, asked;
+    NetRequest *batch = prepare(u, urls, n, &count, &asked);
+    if (!batch)
+        return;
+    if (asked)
+        u->api->fetch(u->fetcher, batch, asked);
+    store(u, batch, count);
+}
+
+/* ---- Fetching in the background (the player) ---- */
+
+static void *background_fetch(void *arg)
+{
+    UrlLoader *u = arg;
+    u->api->fetch(u->job_fetcher, u->job, u->job_asked);
+    atomic_store(&u->job_done, true);
+    return NULL;
+}
+
+/* A batch fetched while the caller goes on (now, when no thread can be
+ * had). */
+static void fetch_in_background(UrlLoader *u, char *const *urls, size_t n)
+{
+    url_loader_wait(u); /* one batch at a time */
+    size_t count, asked;
+    NetRequest *batch = prepare(u, urls, n, &count, &asked);
+    if (!batch)
+        return;
+    char why[300];
+    if (asked && !u->job_fetcher) /* its own: the calling thread keeps the other */
+        u->job_fetcher = u->api->open(&u->opt.net, why, sizeof why);
+    if (!asked || !u->job_fetcher) {
+        if (asked)
+            u->api->fetch(u->fetcher, batch, asked);
+        store(u, batch, count);
+        return;
+    }
+    u->job = batch;
+    u->job_count = count;
+    u->job_asked = asked;
+    atomic_store(&u->job_done, false);
+    if (pthread_create(&u->job_thread, NULL, background_fetch, u) != 0) {
+        u->job = NULL;
+        u->api->fetch(u->fetcher, batch, asked);
+        store(u, batch, count);
+    }
+}
+
+void url_loader_set_background(UrlLoader *u, bool background) { u->background = background; }
+
+size_t url_loader_fetching(UrlLoader *u)
+{
+    if (u->job && atomic_load(&u->job_done))
+        url_loader_wait(u);
+    return u->job ? u->job_asked : 0;
+}
+
+void url_loader_wait(UrlLoader *u)
+{
+    if (!u->job)
+        return;
+    pthread_join(u->job_thread, NULL);
+    store(u, u->job, u->job_count);
+    u->job = NULL;
 }
 
 /* The name a data: URL's resource goes by (in diagnostics, and as the
@@ -175,7 +251,9 @@ static void prefetch(const Loader *l, const char *const *bases, const char *cons
         else
             free(url);
     }
-    if (urls)
+    if (urls && u->background)
+        fetch_in_background(u, urls, count);
+    else if (urls)
         fetch_new(u, urls, count);
     for (size_t k = 0; k < count; k++)
         free(urls[k]);
@@ -237,6 +315,9 @@ bool url_loader_init(UrlLoader *u, const UrlOptions *o)
 
 void url_loader_free(UrlLoader *u)
 {
+    url_loader_wait(u);
+    if (u->job_fetcher)
+        u->api->close(u->job_fetcher);
     for (size_t k = 0; k < u->nrequests; k++) {
         request_free(u->requests[k]);
         free((char *)u->requests[k]->url);

@@ -17,6 +17,9 @@
 #include "loader.h"
 #include "name_map.h"
 
+#include <pthread.h>
+#include <stdatomic.h>
+
 typedef struct {
     NetOptions net;
     long max_downloads;
@@ -39,6 +42,16 @@ typedef struct UrlLoader {
                                file that named it ("": none) */
     char **referrers;       /* those bases, to free */
     size_t nreferrers, referrers_cap;
+    /* url_loader_set_background: prefetches run on a thread of their
+     * own, with a fetcher of their own; only the job's batch and that
+     * fetcher are shared, and only the caller's thread touches the
+     * table (the results join it in url_loader_wait) */
+    bool background;
+    NetFetcher *job_fetcher;
+    NetRequest *job;        /* the batch in flight; NULL: none */
+    size_t job_count, job_asked;
+    pthread_t job_thread;
+    atomic_bool job_done;
 } UrlLoader;
 
 /* The defaults of issue 11: 100 MB a download, 30 s, 5 redirects, 10,000
@@ -47,5 +60,15 @@ void url_options_default(UrlOptions *o);
 /* False when out of memory. */
 bool url_loader_init(UrlLoader *u, const UrlOptions *o);
 void url_loader_free(UrlLoader *u);
+
+/* The player's loading (issue 11: the world shows at once, its parts as
+ * they come): with background set, a prefetch (loader_prefetch) starts
+ * its downloads on a thread and returns; loads meanwhile fetch what they
+ * need themselves. url_loader_fetching says how many downloads are still
+ * on the way (0: the prefetch is done, and its results are in);
+ * url_loader_wait waits for them. */
+void url_loader_set_background(UrlLoader *u, bool background);
+size_t url_loader_fetching(UrlLoader *u);
+void url_loader_wait(UrlLoader *u);
 
 #endif

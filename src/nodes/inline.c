@@ -144,7 +144,7 @@ static void prefetch(World *w, Node **todo, size_t ntodo, size_t first)
     free(refs);
 }
 
-size_t inline_load_level(World *w, size_t *media_from)
+size_t inline_prefetch_level(World *w, size_t *media_from)
 {
     Scene *s = world_scene(w);
     Node **todo = NULL;
@@ -155,35 +155,50 @@ size_t inline_load_level(World *w, size_t *media_from)
             GROW(todo, cap, ntodo + 1, 16))
             todo[ntodo++] = n;
     }
-    size_t before = s->node_count;
     prefetch(w, todo, ntodo, *media_from);
-    *media_from = before;
+    *media_from = s->node_count;
+    free(todo);
+    return ntodo ? s->node_count : 0;
+}
+
+size_t inline_read_level(World *w, size_t level_end)
+{
+    Scene *s = world_scene(w);
     size_t done = 0;
     bool full = false;
-    for (; done < ntodo; done++) {
+    for (size_t id = 0; id < level_end && id < s->node_count; id++) {
+        Node *n = s->nodes[id];
+        if (!n || n->is_template || n->type->standard != STANDARD_Inline || n->inlined)
+            continue;
         Value *kids = malloc(sizeof *kids);
         if (!kids)
             break;
         value_init(kids, VT_MFNode);
-        if (s->node_count <= INLINE_MAX_NODES && s->file_count <= INLINE_MAX_FILES)
-            read_inline(w, todo[done], kids);
-        else if (!full) { /* said once, for the level */
+        if (s->node_count <= INLINE_MAX_NODES && s->file_count <= INLINE_MAX_FILES) {
+            read_inline(w, n, kids);
+        } else if (!full) { /* said once, for the level */
             full = true;
             char why[200];
             snprintf(why, sizeof why,
-                     "not read, nor the %zu other Inlines waiting: the world holds more than %d nodes or %d files",
-                     ntodo - done - 1, INLINE_MAX_NODES, INLINE_MAX_FILES);
-            const Value *urls = &todo[done]->values[F_Inline_url];
-            warn(w, todo[done], urls->u.mf.count ? ((char **)urls->u.mf.data)[0] : "", why);
+                     "not read, nor the other Inlines waiting: the world holds more than %d nodes or %d files",
+                     INLINE_MAX_NODES, INLINE_MAX_FILES);
+            const Value *urls = &n->values[F_Inline_url];
+            warn(w, n, urls->u.mf.count ? ((char **)urls->u.mf.data)[0] : "", why);
         }
         /* read or not, it is done: an empty group (6.25: "an Inline with
          * an empty URL does nothing") */
-        todo[done]->inlined = kids;
+        n->inlined = kids;
+        done++;
     }
-    free(todo);
     if (done)
         world_adopt(w);
     return done;
+}
+
+size_t inline_load_level(World *w, size_t *media_from)
+{
+    size_t end = inline_prefetch_level(w, media_from);
+    return end ? inline_read_level(w, end) : 0;
 }
 
 void inline_load_all(World *w)

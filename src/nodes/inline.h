@@ -29,5 +29,12 @@ void inline_load_all(World *w);
  * nodes there were. The player reads a level between two frames, so the
  * world shows at once and its parts as they come. */
 size_t inline_load_level(World *w, size_t *media_from);
+/* The two halves of a level, for a loader that fetches in the background
+ * (url_loader_set_background): the URLs of the Inlines not read yet go to
+ * loader_prefetch, and the level's end (0: none was waiting) is kept for
+ * inline_read_level, which reads those Inlines (the ones from before the
+ * end) once the downloads are in. */
+size_t inline_prefetch_level(World *w, size_t *media_from);
+size_t inline_read_level(World *w, size_t level_end);
 
 #endif
