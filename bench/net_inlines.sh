@@ -2,7 +2,10 @@
 # A world of 200 Inlines served over http on this machine (tests/net/serve.py):
 # `vrml-snap --at 0` whole process, cold (an empty cache) and from the
 # cache (max-age: nothing asked of the server; no-cache + ETag: 200
-# revalidations answered 304). Medians of RUNS runs.
+# revalidations answered 304); and, under Xvfb with xdotool, the player:
+# the time to its window (the world shown before its Inlines) and until
+# every Inline is in (the title stops saying "loading"). Medians of RUNS
+# runs.
 # usage: net_inlines.sh BUILD_DIR [RUNS]
 set -u
 build=$1
@@ -47,3 +50,30 @@ cold_requests=$(grep -c "GET /fresh/parts" "$tmp/log")
 : >"$tmp/log"
 XDG_CACHE_HOME=$tmp/cache "$build/vrml-snap" "$url/fresh.wrl" --at 0 --out "$tmp/shots" >/dev/null 2>&1
 echo "part downloads: $cold_requests cold, $(grep -c "GET /fresh/parts" "$tmp/log") from the cache"
+
+# the player, under Xvfb (skipped without xvfb-run and xdotool)
+if command -v xvfb-run >/dev/null && command -v xdotool >/dev/null; then
+    cat >"$tmp/player.sh" <<'P'
+play=$1 url=$2 cache=$3
+s=$(date +%s.%N)
+XDG_CACHE_HOME=$cache "$play" "$url" --size 320x240 >/dev/null 2>&1 &
+pid=$!
+wid=$(timeout 20 xdotool search --sync --onlyvisible --name "vrml play" | head -1)
+w=$(date +%s.%N)
+while xdotool getwindowname "$wid" 2>/dev/null | grep -q loading; do sleep 0.01; done
+e=$(date +%s.%N)
+xdotool key --window "$wid" Escape 2>/dev/null
+wait $pid
+awk "BEGIN { printf \"%.3f %.3f\\n\", $w - $s, $e - $s }"
+P
+    for mode in cold cached; do
+        win=() all=()
+        for r in $(seq "$runs"); do
+            [ $mode = cold ] && rm -rf "$tmp/cache"
+            read -r a b < <(xvfb-run -a -s "-screen 0 1024x768x24" bash "$tmp/player.sh" "$build/vrml-play" "$url/fresh.wrl" "$tmp/cache")
+            win+=("$a")
+            all+=("$b")
+        done
+        echo "player, $mode: window $(printf '%s\n' "${win[@]}" | median) s, every Inline in $(printf '%s\n' "${all[@]}" | median) s (medians of $runs)"
+    done
+fi
