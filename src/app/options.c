@@ -130,5 +130,7 @@ void load_world_parts(World *w, const Loader *loader, Unimplemented *missing, un
     size_t before = s->node_count;
     world_set_loader(w, loader);
     inline_load_all(w);
+    if (!inline_attach(w))
+        diag_add(diags, DIAG_WARNING, s->url, 0, 0, "out of memory: Inlines made while the world runs are not read");
     unimplemented_warn(missing, s, before, uses, diags);
 }

@@ -389,8 +389,11 @@ static void load_some(Player *p)
     if (!p->level_end) {
         p->level_end = inline_prefetch_level(p->w, &p->media_from);
         p->loading = p->level_end > 0;
-        /* what the world reads later (set_url, Anchor) is read at once */
+        /* what the world reads later (set_url, Anchor, Scripts' worlds)
+         * is read at once */
         url_loader_set_background(p->loader, p->loading);
+        if (!p->loading && !inline_attach(p->w))
+            note(p, "out of memory: Inlines made while the world runs are not read");
     } else if (!url_loader_fetching(p->loader)) {
         size_t first = p->scene->node_count;
         inline_read_level(p->w, p->level_end);

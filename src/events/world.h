@@ -158,6 +158,9 @@ typedef struct {
     /* ... and these (the final set, after leaving) are about to be freed:
      * nothing may keep them. */
     void (*released)(World *w, void *data, const bool *gone, size_t count);
+    /* world_adopt took in the scene's nodes from id first on (an Inline
+     * reads the files of the Inlines among them). */
+    void (*adopted)(World *w, void *data, size_t first);
     void (*free)(void *data);
 } WorldExtension;
 

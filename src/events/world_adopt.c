@@ -70,8 +70,13 @@ bool world_adopt_new(World *w)
 
 bool world_adopt(World *w)
 {
-    if (world_adopt_new(w))
+    size_t first = w->adopted_nodes;
+    if (world_adopt_new(w)) {
+        for (int k = 0; k < w->next && first < w->scene->node_count; k++)
+            if (w->ext[k].ops->adopted)
+                w->ext[k].ops->adopted(w, w->ext[k].data, first);
         return true;
+    }
     world_report(w, "out of memory: nodes made while the world runs could not join it yet");
     return false;
 }

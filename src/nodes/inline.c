@@ -144,6 +144,41 @@ static void prefetch(World *w, Node **todo, size_t ntodo, size_t first)
     free(refs);
 }
 
+/* ---- Inlines that come while the world runs ---- */
+
+typedef struct {
+    bool reading; /* inline_load_all runs: what it adopts is its own */
+} Reader;
+
+static void adopted(World *w, void *data, size_t first)
+{
+    Reader *r = data;
+    Scene *s = world_scene(w);
+    if (r->reading)
+        return;
+    for (size_t id = first; id < s->node_count; id++) {
+        const Node *n = s->nodes[id];
+        if (n && !n->is_template && n->type->standard == STANDARD_Inline && !n->inlined) {
+            inline_load_all(w);
+            return;
+        }
+    }
+}
+
+static const WorldExtension reader_ops = { .adopted = adopted, .free = free };
+
+bool inline_attach(World *w)
+{
+    if (world_extension(w, &reader_ops))
+        return true;
+    Reader *r = calloc(1, sizeof *r);
+    if (!r || !world_extend(w, &reader_ops, r)) {
+        free(r);
+        return false;
+    }
+    return true;
+}
+
 size_t inline_prefetch_level(World *w, size_t *media_from)
 {
     Scene *s = world_scene(w);
@@ -203,9 +238,15 @@ size_t inline_load_level(World *w, size_t *media_from)
 
 void inline_load_all(World *w)
 {
+    Reader *r = world_extension(w, &reader_ops);
+    bool was = r && r->reading;
+    if (r)
+        r->reading = true; /* level by level, not as each file comes */
     size_t media_from = 0;
     while (inline_load_level(w, &media_from))
         ;
+    if (r)
+        r->reading = was;
 }
 
 /* 6.25 set_url: the new file replaces the children. */

@@ -23,6 +23,10 @@
  * call it before time starts, so the whole world is there at the first
  * tick. */
 void inline_load_all(World *w);
+/* From now on the Inlines that join the world while it runs (a world an
+ * Anchor or Browser.loadURL brings, createVrmlFromString's nodes) are
+ * read as they join (inline_load_all). False when out of memory. */
+bool inline_attach(World *w);
 /* One level of that: the Inlines not read yet are read; how many (0:
  * none was waiting). The file-reading fields of the nodes from id
  * *media_from on are fetched with them, and *media_from moves past the
