@@ -394,7 +394,9 @@ static void net_fetch(NetFetcher *f, NetRequest *reqs, size_t n)
                 t->req = NULL;
                 continue;
             }
-            t->revalidating = t->cached.etag || t->cached.modified;
+            /* validators go with the request only when no redirect led
+             * to the body: curl would send them to every hop */
+            t->revalidating = (t->cached.etag || t->cached.modified) && strcmp(t->cached.final_url, r->url) == 0;
         } else if (f->opt.offline) {
             snprintf(r->why, sizeof r->why, "not in the cache (--offline)");
             t->req = NULL;

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 static bool make_folders(char *path)
@@ -37,6 +38,26 @@ static char *user_cache_dir(void)
     return strdup(buf);
 }
 
+/* Temporary files a day old: what a process that crashed mid-download
+ * left (a live one finishes its files well within that). */
+static void sweep(const char *dir)
+{
+    DIR *d = opendir(dir);
+    struct dirent *e;
+    char path[4400];
+    time_t day_ago = time(NULL) - 86400;
+    while (d && (e = readdir(d))) {
+        struct stat st;
+        if (strncmp(e->d_name, "tmp-", 4) != 0)
+            continue;
+        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+        if (stat(path, &st) == 0 && st.st_mtime < day_ago)
+            unlink(path);
+    }
+    if (d)
+        closedir(d);
+}
+
 bool http_cache_open(HttpCache *c, const char *dir, bool private_dir, char *why, size_t whyn)
 {
     memset(c, 0, sizeof *c);
@@ -63,6 +84,7 @@ bool http_cache_open(HttpCache *c, const char *dir, bool private_dir, char *why,
             c->dir = NULL;
             return false;
         }
+        sweep(c->dir);
     }
     return c->dir != NULL;
 }
