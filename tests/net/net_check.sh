@@ -75,6 +75,15 @@ run "gzip body over http" 0 "$vrml" check "$url/gzip/world.wrl" && ok "Content-E
 run "gzip file over http" 0 "$vrml" check "$url/zipped.wrl.gz" && ok "a .wrl.gz over http"
 run "redirect chain" 0 "$vrml" check "$url/redirect/4/world.wrl" && lacks "relative URLs after a redirect" "HTTP 404: parts/box"
 
+run "Script code over http" 0 "$vrml" trace "$url/script.wrl" --until 0 &&
+    if grep -q "^0.000000 S.ready Lerp.set_fraction 0.25$" "$tmp/out"; then ok "a .js file over http runs"
+    else bad "no S.ready event:"; cat "$tmp/out"; fi
+has "the first .js URL's 404 is named" "missing.js': HTTP 404"
+printf '1 pointer 130 100\n1.5 press\n2 release\n' >"$tmp/click.txt"
+run "Anchor over http" 0 "$vrml" trace "$url/anchor.wrl" --size 200x200 --timeline "$tmp/click.txt" &&
+    if grep -q "^2.000000 Far.isBound FARON.set_on TRUE$" "$tmp/out"; then ok "an Anchor to 'world#Far' over http binds Far"
+    else bad "Far not bound after the Anchor:"; cat "$tmp/out" "$tmp/err"; fi
+
 # --- what must fail, and how
 run "6 redirects" 1 "$vrml" check "$url/redirect/6/world.wrl" && has "6 redirects: said" "more than 5 redirects"
 run "main world 404" 1 "$vrml" check "$url/nothere.wrl" && has "main world 404: URL:1:1: error" "$url/nothere.wrl:1:1: error: HTTP 404"

@@ -1,0 +1,1 @@
+function initialize() { ready = 0.25; }
