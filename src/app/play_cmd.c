@@ -386,15 +386,19 @@ static void screenshot(Player *p)
  * files are in, read. */
 static void load_some(Player *p)
 {
+    if (url_loader_fetching(p->loader))
+        return; /* the level's files (or the last one's textures) */
     if (!p->level_end) {
         p->level_end = inline_prefetch_level(p->w, &p->media_from);
-        p->loading = p->level_end > 0;
-        /* what the world reads later (set_url, Anchor, Scripts' worlds)
-         * is read at once */
-        url_loader_set_background(p->loader, p->loading);
-        if (!p->loading && !inline_attach(p->w))
+        if (p->level_end || url_loader_fetching(p->loader))
+            return;
+        /* all in: what the world reads later (set_url, an Anchor's
+         * world, Scripts' worlds) is read at once */
+        p->loading = false;
+        url_loader_set_background(p->loader, false);
+        if (!inline_attach(p->w))
             note(p, "out of memory: Inlines made while the world runs are not read");
-    } else if (!url_loader_fetching(p->loader)) {
+    } else {
         size_t first = p->scene->node_count;
         inline_read_level(p->w, p->level_end);
         unimplemented_warn(p->missing, p->scene, first, MISSING_ANY, &p->runtime);

@@ -181,6 +181,16 @@ static void fetch_in_background(UrlLoader *u, char *const *urls, size_t n)
 
 void url_loader_set_background(UrlLoader *u, bool background) { u->background = background; }
 
+/* Whether url is in the batch in flight (its urls are not written while
+ * it runs). */
+static bool in_job(const UrlLoader *u, const char *url)
+{
+    for (size_t k = 0; u->job && k < u->job_count; k++)
+        if (strcmp(u->job[k].url, url) == 0)
+            return true;
+    return false;
+}
+
 size_t url_loader_fetching(UrlLoader *u)
 {
     if (u->job && atomic_load(&u->job_done))
@@ -197,19 +207,26 @@ void url_loader_wait(UrlLoader *u)
     u->job = NULL;
 }
 
+static uint64_t fnv1a(const char *s)
+{
+    uint64_t h = 0xcbf29ce484222325u;
+    for (; *s; s++)
+        h = (h ^ (unsigned char)*s) * 0x100000001b3u;
+    return h;
+}
+
 /* The name a data: URL's resource goes by (in diagnostics, and as the
  * base of what it names): itself when short, else its start and a hash
- * of all of it, so that two are never taken for one file. */
-static char *data_name(const char *url)
+ * of all of it, so that two are never taken for one file; then "@" and a
+ * hash of the base that named it: the same data: URL named by two files
+ * is two resources, each with its file's sandbox. */
+static char *data_name(const char *url, const char *base)
 {
-    char buf[96];
-    size_t n = strlen(url);
-    if (n <= 64)
-        return str_dup(url);
-    uint64_t h = 0xcbf29ce484222325u; /* FNV-1a */
-    for (size_t k = 0; k < n; k++)
-        h = (h ^ (unsigned char)url[k]) * 0x100000001b3u;
-    snprintf(buf, sizeof buf, "%.48s...(%016llx)", url, (unsigned long long)h);
+    char buf[128];
+    int n = strlen(url) <= 64 ? snprintf(buf, sizeof buf, "%s", url)
+                              : snprintf(buf, sizeof buf, "%.48s...(%016llx)", url, (unsigned long long)fnv1a(url));
+    if (base && n > 0 && (size_t)n < sizeof buf)
+        snprintf(buf + n, sizeof buf - (size_t)n, "@%08llx", (unsigned long long)(fnv1a(base) & 0xffffffffu));
     return str_dup(buf);
 }
 
@@ -274,11 +291,13 @@ static bool load(const Loader *l, const char *base, const char *ref, Resource *o
     UrlKind kind = url_kind(url);
     bool ok = !refused(base, url, kind, why, whyn);
     if (ok && kind == URL_DATA) {
-        ok = url_data_decode(url, &out->data, &out->size, why, whyn) && (out->url = data_name(url)) &&
+        ok = url_data_decode(url, &out->data, &out->size, why, whyn) && (out->url = data_name(url, base)) &&
              remember_referrer(u, out->url, base);
         if (!ok && out->data)
             snprintf(why, whyn, "out of memory");
     } else if (ok && kind == URL_HTTP) {
+        if (in_job(u, url)) /* on its way already: no second download */
+            url_loader_wait(u);
         fetch_new(u, &url, 1);
         const NetRequest *r = name_map_get(&u->fetched, url);
         ok = r && r->ok;
@@ -315,6 +334,8 @@ bool url_loader_init(UrlLoader *u, const UrlOptions *o)
 
 void url_loader_free(UrlLoader *u)
 {
+    if (u->job) /* quitting while a level loads: no waiting for it */
+        u->api->cancel(u->job_fetcher);
     url_loader_wait(u);
     if (u->job_fetcher)
         u->api->close(u->job_fetcher);

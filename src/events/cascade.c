@@ -219,13 +219,6 @@ bool world_send_call(World *w, double t, void (*call)(World *w, void *arg), void
     return true;
 }
 
-/* Let go of by a request of this tick (world_release): it runs no more. */
-static bool leaving(World *w, const Node *n)
-{
-    const NodeRt *r = world_rt(w, n);
-    return r && r->leaving;
-}
-
 void world_tick(World *w)
 {
     /* 1. the frame's timestamp; a new one starts a new round of 4.10.4 */
@@ -301,7 +294,7 @@ void world_tick(World *w)
      *      emit runs its cascade before the next */
     w->in_tick = true;
     for (size_t k = 0; k < w->ntimed; k++)
-        if (!leaving(w, w->timed[k]))
+        if (!world_node_leaving(w, w->timed[k]))
             w->timed[k]->type->behaviour->tick(w, w->timed[k], now);
     /* the extensions' sensors (the environment sensors), which see the
      * frame as the time-dependent nodes left it */
@@ -311,7 +304,7 @@ void world_tick(World *w)
     /* then those a later cascade started (4.6.9), in the order asked;
      * their events may start more */
     for (size_t k = 0; k < w->nagain; k++)
-        if (!leaving(w, w->again[k]))
+        if (!world_node_leaving(w, w->again[k]))
             w->again[k]->type->behaviour->tick(w, w->again[k], now);
     w->nagain = 0;
     w->in_tick = false;

@@ -88,6 +88,9 @@ void world_warn_diag(World *w, const Diag *d);
  * next tick (4.6.10). */
 bool world_adopt(World *w);
 void world_release(World *w, Node *const *nodes, size_t n);
+/* Whether n is to be let go when the tick ends (world_release asked
+ * while busy): it takes no part in the rest of the tick. */
+bool world_node_leaving(World *w, const Node *n);
 
 /* Trace of delivered events, one line each (NULL: no trace). */
 void world_set_trace(World *w, FILE *out);

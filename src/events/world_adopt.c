@@ -263,6 +263,16 @@ static void release_now(World *w, bool *gone)
 }
 
 /* Lets go of the nodes world_release was asked for meanwhile. */
+/* What was to go and was taken up meanwhile stays, and runs again. */
+static void clear_leaving(World *w)
+{
+    if (!w->any_leaving)
+        return;
+    for (size_t k = 0; k < w->nrt; k++)
+        w->rt[k].leaving = false;
+    w->any_leaving = false;
+}
+
 static void release_requested(World *w)
 {
     Node **nodes = w->releasing;
@@ -271,9 +281,6 @@ static void release_requested(World *w)
     w->nreleasing = w->releasing_cap = 0;
     world_release(w, nodes, n);
     free(nodes);
-    /* what something took up meanwhile stays, and runs again */
-    for (size_t k = 0; k < w->nrt; k++)
-        w->rt[k].leaving = false;
 }
 
 void world_release(World *w, Node *const *nodes, size_t n)
@@ -296,7 +303,7 @@ void world_release(World *w, Node *const *nodes, size_t n)
         if (gone && release_set(w, nodes, n, gone))
             for (size_t k = 0; k < w->scene->node_count; k++)
                 if (gone[k] && k < w->nrt)
-                    w->rt[k].leaving = true;
+                    w->rt[k].leaving = w->any_leaving = true;
         free(gone);
         return;
     }
@@ -346,12 +353,23 @@ void world_release(World *w, Node *const *nodes, size_t n)
     free(gone);
     if (w->nreleasing && !w->busy)
         release_requested(w);
+    if (!w->busy) /* what shutdown() asked to let go and was kept */
+        clear_leaving(w);
 }
 
 void world_enter(World *w) { w->busy++; }
 
 void world_leave(World *w)
 {
-    if (--w->busy == 0 && w->nreleasing)
+    if (--w->busy)
+        return;
+    if (w->nreleasing)
         release_requested(w);
+    clear_leaving(w);
+}
+
+bool world_node_leaving(World *w, const Node *n)
+{
+    const NodeRt *r = n->id < w->nrt ? &w->rt[n->id] : NULL;
+    return r && r->leaving;
 }

@@ -82,6 +82,7 @@ struct World {
     size_t nreleasing, releasing_cap;
     int busy;                /* ticks and cascades running (world_enter) */
     DiagList *diags;         /* world_report_to; NULL: none */
+    bool any_leaving;        /* some NodeRt.leaving is set */
     const Loader *loader;    /* world_set_loader */
     Route **own_routes;      /* routes added while running */
     size_t nown, own_cap;

@@ -10,6 +10,7 @@
 #include "http_cache.h"
 
 #include <curl/curl.h>
+#include <stdatomic.h>
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,6 +23,7 @@
 
 struct NetFetcher {
     NetOptions opt;
+    atomic_bool cancelled;   /* net_cancel, from another thread */
     HttpCache cache;
     bool cache_ok;   /* cache could be opened */
     char cache_why[300];
@@ -95,17 +97,23 @@ static size_t write_body(char *data, size_t size, size_t n, void *user)
     return fwrite(data, 1, len, t->out);
 }
 
-/* A header of the last response (after redirects), or NULL: every line
- * of it joined by ", " (RFC 9110 5.3), copied into buf. */
-static const char *header(CURL *easy, const char *name, char *buf, size_t n)
+/* A header of the last response (after redirects), copied into buf, or
+ * NULL: for a list header (Cache-Control) every line of it joined by ", "
+ * (RFC 9110 5.3), for another its last line. *over: it did not fit. */
+static const char *header(CURL *easy, const char *name, bool list, char *buf, size_t n, bool *over)
 {
     struct curl_header *h = NULL;
     size_t used = 0;
     buf[0] = '\0';
+    *over = false;
     for (size_t k = 0; curl_easy_header(easy, name, k, CURLH_HEADER, -1, &h) == CURLHE_OK && h; k++) {
-        int w = snprintf(buf + used, n - used, "%s%s", k ? ", " : "", h->value);
-        if (w < 0 || (size_t)w >= n - used)
-            break;
+        if (!list)
+            used = 0;
+        int w = snprintf(buf + used, n - used, "%s%s", used ? ", " : "", h->value);
+        if (w < 0 || (size_t)w >= n - used) {
+            *over = true;
+            return NULL;
+        }
         used += (size_t)w;
         if (k + 1 >= h->amount)
             break;
@@ -144,11 +152,16 @@ static bool has_directive(const char *cc, const char *name)
  * no-store. */
 static bool response_meta(CURL *easy, CacheMeta *m, double now)
 {
-    char b[6][1024];
-    const char *cc = header(easy, "Cache-Control", b[0], sizeof b[0]), *date = header(easy, "Date", b[1], sizeof b[1]);
-    const char *expires = header(easy, "Expires", b[2], sizeof b[2]);
-    const char *modified = header(easy, "Last-Modified", b[3], sizeof b[3]);
-    const char *etag = header(easy, "ETag", b[4], sizeof b[4]), *age = header(easy, "Age", b[5], sizeof b[5]);
+    char b[6][4096];
+    bool cc_over, over;
+    const char *cc = header(easy, "Cache-Control", true, b[0], sizeof b[0], &cc_over);
+    const char *date = header(easy, "Date", false, b[1], sizeof b[1], &over);
+    const char *expires = header(easy, "Expires", false, b[2], sizeof b[2], &over);
+    const char *modified = header(easy, "Last-Modified", false, b[3], sizeof b[3], &over);
+    const char *etag = header(easy, "ETag", false, b[4], sizeof b[4], &over);
+    const char *age = header(easy, "Age", false, b[5], sizeof b[5], &over);
+    if (cc_over) /* directives we could not read all of: not stored */
+        cc = "no-store";
     const char *final = NULL;
     curl_easy_getinfo(easy, CURLINFO_EFFECTIVE_URL, &final);
     m->final_url = final ? strdup(final) : NULL;
@@ -365,6 +378,28 @@ static void finish(NetFetcher *f, Transfer *t, CURLcode rc)
     cache_meta_free(&t->cached);
 }
 
+/* A transfer stopped before its end: nothing of it is kept. */
+static void finish_cancelled(NetFetcher *f, Transfer *t)
+{
+    if (t->out)
+        fclose(t->out);
+    t->out = NULL;
+    if (t->tmp)
+        unlink(t->tmp);
+    free(t->tmp);
+    t->tmp = NULL;
+    t->req->ok = false;
+    curl_multi_remove_handle(f->multi, t->easy);
+    curl_easy_cleanup(t->easy);
+    t->easy = NULL;
+}
+
+static void net_cancel(NetFetcher *f)
+{
+    atomic_store(&f->cancelled, true);
+    curl_multi_wakeup(f->multi); /* out of its poll at once */
+}
+
 static void net_fetch(NetFetcher *f, NetRequest *reqs, size_t n)
 {
     Transfer *ts = calloc(n ? n : 1, sizeof *ts);
@@ -403,6 +438,17 @@ static void net_fetch(NetFetcher *f, NetRequest *reqs, size_t n)
         }
     }
     for (;;) {
+        if (atomic_load(&f->cancelled)) { /* what is left ends here */
+            for (size_t k = 0; k < n; k++)
+                if (ts[k].easy) {
+                    snprintf(ts[k].req->why, sizeof ts[k].req->why, "cancelled");
+                    finish_cancelled(f, &ts[k]);
+                }
+            for (; next < n; next++)
+                if (ts[next].req)
+                    snprintf(ts[next].req->why, sizeof ts[next].req->why, "cancelled");
+            break;
+        }
         while (running < MAX_IN_FLIGHT && next < n) {
             Transfer *t = &ts[next++];
             if (t->req && start(f, t))
@@ -434,6 +480,6 @@ static void net_fetch(NetFetcher *f, NetRequest *reqs, size_t n)
     free(ts);
 }
 
-static const NetApi api = { NET_API_VERSION, net_open, net_fetch, net_close };
+static const NetApi api = { NET_API_VERSION, net_open, net_fetch, net_close, net_cancel };
 
 __attribute__((visibility("default"))) const NetApi *vrml_net_api(void) { return &api; }

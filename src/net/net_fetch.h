@@ -12,7 +12,7 @@
 #include <stddef.h>
 
 #define NET_LIBRARY_NAME "libvrml_net_curl.so"
-#define NET_API_VERSION 1
+#define NET_API_VERSION 2
 
 typedef struct {
     long long max_bytes;    /* per download (--max-fetch); > 0 */
@@ -49,6 +49,9 @@ typedef struct {
     void (*fetch)(NetFetcher *f, NetRequest *requests, size_t n);
     /* Closes it, removing its own files. */
     void (*close)(NetFetcher *f);
+    /* From any thread: the fetch running in f ends soon, its transfers
+     * left "cancelled" (a player that quits while a level loads). */
+    void (*cancel)(NetFetcher *f);
 } NetApi;
 
 /* The library's one symbol. */

@@ -3,7 +3,6 @@
 
 #include "../events/world_load.h"
 #include "catalog.h"
-#include "inline.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -102,7 +101,6 @@ Node *anchor_follow(World *w, Node *anchor)
                 if (field >= 0)
                     world_send(w, first[k], field, &on, world_now(w));
             }
-        inline_load_all(w); /* the new world's Inlines */
     }
     value_free(&roots);
     return first[BIND_VIEWPOINT];

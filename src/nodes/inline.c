@@ -187,7 +187,7 @@ size_t inline_prefetch_level(World *w, size_t *media_from)
     for (size_t id = 0; id < s->node_count; id++) {
         Node *n = s->nodes[id];
         if (n && !n->is_template && n->type->standard == STANDARD_Inline && !n->inlined &&
-            GROW(todo, cap, ntodo + 1, 16))
+            !world_node_leaving(w, n) && GROW(todo, cap, ntodo + 1, 16))
             todo[ntodo++] = n;
     }
     prefetch(w, todo, ntodo, *media_from);
@@ -203,8 +203,8 @@ size_t inline_read_level(World *w, size_t level_end)
     bool full = false;
     for (size_t id = 0; id < level_end && id < s->node_count; id++) {
         Node *n = s->nodes[id];
-        if (!n || n->is_template || n->type->standard != STANDARD_Inline || n->inlined)
-            continue;
+        if (!n || n->is_template || n->type->standard != STANDARD_Inline || n->inlined || world_node_leaving(w, n))
+            continue; /* one of a world being left (an Anchor's) is not read */
         Value *kids = malloc(sizeof *kids);
         if (!kids)
             break;
@@ -255,9 +255,16 @@ static bool inline_event_in(World *w, Node *n, int field, const Value *v)
     if (field != F_Inline_url)
         return false;
     world_set_field(w, n, field, v);
-    Value *old = n->inlined;
+    Value *old = n->inlined, *kids = malloc(sizeof *kids);
     n->inlined = NULL;
-    inline_load_all(w);
+    if (kids) {
+        /* this Inline's file; the Inlines in it as inline_attach says
+         * (at once), or as the player's levels come */
+        value_init(kids, VT_MFNode);
+        read_inline(w, n, kids);
+        n->inlined = kids;
+        world_adopt(w);
+    }
     if (old) {
         world_release(w, (Node *const *)old->u.mf.data, old->u.mf.count);
         value_free(old);

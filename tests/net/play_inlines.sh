@@ -2,7 +2,8 @@
 # The player loads Inlines while it runs (issue 11): the world's window
 # is there at once, its title saying "loading Inlines" while a part is on
 # the way (one the test server answers only after 30 s: --net-timeout 3
-# ends it), and frames go on meanwhile; then the title says no more.
+# ends it), and frames go on meanwhile; then the title says no more. Esc
+# while a part is on the way quits at once.
 #   play_inlines.sh VRML_PLAY
 # Exits 77 (skipped) without xdotool.
 set -u
@@ -58,4 +59,19 @@ wait "$ppid_"
 ppid_=
 grep -q "Inline: '/slow/part.wrl': timed out after 3 s" "$tmp/play.err" && echo "ok   the slow part's warning" ||
   { echo "FAIL: no timeout warning:"; cat "$tmp/play.err"; fail=1; }
+
+# quitting while a part is on the way does not wait for it
+"${play_env[@]}" "$play" "$url/slow.wrl" --size 320x240 --net-timeout 25 2>"$tmp/play2.err" &
+ppid_=$!
+wid=$(timeout 20 xdotool search --sync --onlyvisible --name "loading Inlines" | head -1)
+if [ -z "$wid" ]; then
+  echo "FAIL: no loading player window"; cat "$tmp/play2.err"; exit 1
+fi
+start=$(date +%s.%N)
+xdotool key --window "$wid" Escape 2>/dev/null
+wait "$ppid_"
+ppid_=
+took=$(awk "BEGIN { print $(date +%s.%N) - $start }")
+awk "BEGIN { exit !($took < 5) }" && echo "ok   Esc while loading quits at once (${took} s)" ||
+  { echo "FAIL: Esc while loading took ${took} s"; fail=1; }
 exit $fail
