@@ -27,6 +27,7 @@ add_test(NAME openvrml_parser_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openvrml
 vrml_unit_test(test_numbers)
 vrml_unit_test(test_number_text)
 vrml_unit_test(test_url)
+vrml_unit_test(test_inline)
 vrml_unit_test(test_writer)
 vrml_unit_test(test_events)
 vrml_unit_test(test_mesh)
@@ -129,7 +130,7 @@ endif()
 
 # `ctest -L fast`: the unit tests and golden traces, a few seconds, for
 # the edit loop (no corpus, no GL). CI runs everything.
-set_tests_properties(test_catalog_spec test_parser test_numbers test_number_text test_url test_writer test_events test_mesh test_mesh_bvh test_viewer test_small_stack test_unimplemented
+set_tests_properties(test_catalog_spec test_parser test_numbers test_number_text test_url test_inline test_writer test_events test_mesh test_mesh_bvh test_viewer test_small_stack test_unimplemented
   test_world_changes test_scripts
   worlds_check golden_traces timeline_errors test_lighting test_sha256 test_cull test_plan
   PROPERTIES LABELS fast)

@@ -389,6 +389,7 @@ static void load_some(Player *p)
     if (url_loader_fetching(p->loader))
         return; /* the level's files (or the last one's textures) */
     if (!p->level_end) {
+        inline_show_bounds(p->w); /* until the level's files come */
         p->level_end = inline_prefetch_level(p->w, &p->media_from);
         if (p->level_end || url_loader_fetching(p->loader))
             return;

@@ -76,6 +76,8 @@ struct Node {
                                    top-level nodes, once read (6.25);
                                    NULL before; owned (the nodes are the
                                    scene's) */
+    bool inlined_bounds;        /* ... or, until then, the box of its
+                                   bboxCenter and bboxSize (the player) */
 };
 
 typedef struct ProtoDef {

@@ -3,6 +3,7 @@
 
 #include "../core/alloc.h"
 #include "../core/parser.h"
+#include "../core/resource.h"
 #include "../core/url.h"
 #include "behaviours.h"
 #include "catalog.h"
@@ -179,6 +180,51 @@ bool inline_attach(World *w)
     return true;
 }
 
+/* An Inline whose file is still to be read: not one of a world being
+ * left (an Anchor's), and not one read already (its box aside). */
+static bool waiting(World *w, const Node *n)
+{
+    return !n->is_template && n->type->standard == STANDARD_Inline && (!n->inlined || n->inlined_bounds) &&
+           !world_node_leaving(w, n);
+}
+
+void inline_show_bounds(World *w)
+{
+    Scene *s = world_scene(w);
+    size_t count = s->node_count;
+    for (size_t id = 0; id < count; id++) {
+        Node *n = s->nodes[id];
+        if (!n || !waiting(w, n) || n->inlined)
+            continue;
+        const float *c = n->values[F_Inline_bboxCenter].u.v, *z = n->values[F_Inline_bboxSize].u.v;
+        if (!(z[0] >= 0 && z[1] >= 0 && z[2] >= 0)) /* -1 -1 -1: not given */
+            continue;
+        char text[400];
+        snprintf(text, sizeof text,
+                 "Transform { translation %.9g %.9g %.9g children Shape {"
+                 " appearance Appearance { material Material { diffuseColor 0.6 0.6 0.6 transparency 0.7 } }"
+                 " geometry Box { size %.9g %.9g %.9g } } }",
+                 c[0], c[1], c[2], z[0], z[1], z[2]);
+        ParseOptions po = { .loader = &loader_none, .fragment = true };
+        DiagList d;
+        diag_init(&d);
+        Scene *box = vrml_parse_text(s->registry, scene_node_url(s, n), text, strlen(text), &po, &d);
+        diag_free(&d);
+        Value *kids = box ? malloc(sizeof *kids) : NULL;
+        if (!kids) {
+            scene_free(box);
+            continue;
+        }
+        if (!scene_absorb(s, box, kids)) {
+            free(kids);
+            continue;
+        }
+        n->inlined = kids;
+        n->inlined_bounds = true;
+    }
+    world_adopt(w);
+}
+
 size_t inline_prefetch_level(World *w, size_t *media_from)
 {
     Scene *s = world_scene(w);
@@ -186,8 +232,7 @@ size_t inline_prefetch_level(World *w, size_t *media_from)
     size_t ntodo = 0, cap = 0;
     for (size_t id = 0; id < s->node_count; id++) {
         Node *n = s->nodes[id];
-        if (n && !n->is_template && n->type->standard == STANDARD_Inline && !n->inlined &&
-            !world_node_leaving(w, n) && GROW(todo, cap, ntodo + 1, 16))
+        if (n && waiting(w, n) && GROW(todo, cap, ntodo + 1, 16))
             todo[ntodo++] = n;
     }
     prefetch(w, todo, ntodo, *media_from);
@@ -203,9 +248,9 @@ size_t inline_read_level(World *w, size_t level_end)
     bool full = false;
     for (size_t id = 0; id < level_end && id < s->node_count; id++) {
         Node *n = s->nodes[id];
-        if (!n || n->is_template || n->type->standard != STANDARD_Inline || n->inlined || world_node_leaving(w, n))
-            continue; /* one of a world being left (an Anchor's) is not read */
-        Value *kids = malloc(sizeof *kids);
+        if (!n || !waiting(w, n))
+            continue;
+        Value *kids = malloc(sizeof *kids), *bounds = n->inlined_bounds ? n->inlined : NULL;
         if (!kids)
             break;
         value_init(kids, VT_MFNode);
@@ -223,6 +268,12 @@ size_t inline_read_level(World *w, size_t level_end)
         /* read or not, it is done: an empty group (6.25: "an Inline with
          * an empty URL does nothing") */
         n->inlined = kids;
+        n->inlined_bounds = false;
+        if (bounds) { /* the box it showed meanwhile */
+            world_release(w, (Node *const *)bounds->u.mf.data, bounds->u.mf.count);
+            value_free(bounds);
+            free(bounds);
+        }
         done++;
     }
     if (done)
@@ -257,6 +308,7 @@ static bool inline_event_in(World *w, Node *n, int field, const Value *v)
     world_set_field(w, n, field, v);
     Value *old = n->inlined, *kids = malloc(sizeof *kids);
     n->inlined = NULL;
+    n->inlined_bounds = false;
     if (kids) {
         /* this Inline's file; the Inlines in it as inline_attach says
          * (at once), or as the player's levels come */

@@ -39,6 +39,11 @@ size_t inline_load_level(World *w, size_t *media_from);
  * inline_read_level, which reads those Inlines (the ones from before the
  * end) once the downloads are in. */
 size_t inline_prefetch_level(World *w, size_t *media_from);
+/* 6.25: until its file is read, an Inline that gives bboxSize shows its
+ * box there (grey, translucent; drawn, picked and collided with as any
+ * shape), which its children replace when they come. The player, whose
+ * Inlines come while it runs, calls it before each level. */
+void inline_show_bounds(World *w);
 size_t inline_read_level(World *w, size_t level_end);
 
 #endif
