@@ -36,6 +36,7 @@ add_library(vrml_core STATIC
   src/core/alloc.c
   src/core/diag.c
   src/core/externproto.c
+  src/core/folders.c
   src/core/lexer.c
   src/core/name_map.c
   src/core/number_scan.c
@@ -69,7 +70,7 @@ target_compile_definitions(vrml_core PRIVATE VRML_PLUGIN_DIR="${CMAKE_BINARY_DIR
 find_package(PkgConfig REQUIRED)
 # 7.85: CURLOPT_PROTOCOLS_STR, the sandbox's protocol limit
 pkg_check_modules(CURL REQUIRED IMPORTED_TARGET libcurl>=7.85)
-add_library(vrml_net_curl SHARED src/net/curl_fetch.c src/net/http_cache.c)
+add_library(vrml_net_curl SHARED src/net/curl_fetch.c src/net/http_cache.c src/core/folders.c)
 set_target_properties(vrml_net_curl PROPERTIES C_VISIBILITY_PRESET hidden)
 target_link_libraries(vrml_net_curl PRIVATE PkgConfig::CURL)
 add_dependencies(vrml_core vrml_net_curl)

@@ -14,22 +14,12 @@
 
 static char dir[64];
 
-static void write_file(const char *name, const char *text)
-{
-    char path[256];
-    snprintf(path, sizeof path, "%s/%s", dir, name);
-    FILE *f = fopen(path, "w");
-    assert_non_null(f);
-    fputs(text, f);
-    fclose(f);
-}
-
 static int setup(void **state)
 {
     (void)state;
     snprintf(dir, sizeof dir, "/tmp/test_inline_XXXXXX");
     assert_non_null(mkdtemp(dir));
-    write_file("part.wrl", "#VRML V2.0 utf8\n"
+    write_file(dir, "part.wrl", "#VRML V2.0 utf8\n"
                            "DEF Sun DirectionalLight { direction 0 -1 0 }\n"
                            "DEF Ball Transform { translation 0 1 0 children Shape { geometry Sphere {} } }\n");
     return 0;

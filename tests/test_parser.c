@@ -485,17 +485,6 @@ static void test_gzip_input(void **state)
     parsed_free(&p);
 }
 
-/* Writes text to dir/name. */
-static void write_file(const char *dir, const char *name, const char *text)
-{
-    char path[400];
-    snprintf(path, sizeof path, "%s/%s", dir, name);
-    FILE *f = fopen(path, "w");
-    assert_non_null(f);
-    fputs(text, f);
-    fclose(f);
-}
-
 static Scene *parse_at(Parsed *p, const char *dir, const char *name)
 {
     char path[400];

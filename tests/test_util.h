@@ -36,6 +36,17 @@ static inline void parsed_bytes(Parsed *p, const char *name, const char *data, s
     p->scene = vrml_parse_memory(&p->reg, name, data, size, &p->diags);
 }
 
+/* Writes text to dir/name. */
+static inline void write_file(const char *dir, const char *name, const char *text)
+{
+    char path[400];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(text, f);
+    fclose(f);
+}
+
 static inline void parsed_text(Parsed *p, const char *text) { parsed_bytes(p, "t.wrl", text, strlen(text)); }
 
 /* The file at path. */

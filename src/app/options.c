@@ -9,7 +9,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 int command_main(int (*cmd)(const Registry *reg, int argc, char **argv), int argc, char **argv)
 {
@@ -44,26 +43,6 @@ bool option_size(const char *s, int *width, int *height)
     *width = w;
     *height = h;
     return true;
-}
-
-bool make_folders(const char *path)
-{
-    char buf[4096];
-    size_t n = strlen(path);
-    if (n == 0 || n >= sizeof buf) {
-        errno = ENAMETOOLONG;
-        return false;
-    }
-    memcpy(buf, path, n + 1);
-    for (char *p = buf + 1; *p; p++) {
-        if (*p != '/')
-            continue;
-        *p = '\0';
-        if (mkdir(buf, 0777) != 0 && errno != EEXIST)
-            return false;
-        *p = '/';
-    }
-    return mkdir(buf, 0777) == 0 || errno == EEXIST;
 }
 
 int compare_doubles(const void *a, const void *b)

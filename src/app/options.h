@@ -2,6 +2,7 @@
 #ifndef VRML_OPTIONS_H
 #define VRML_OPTIONS_H
 
+#include "../core/folders.h"
 #include "../core/registry.h"
 #include "../core/url_loader.h"
 #include "../events/world.h"
@@ -32,9 +33,6 @@ int option_net(const char *cmd, int argc, char **argv, int *k, UrlOptions *o);
 void load_world_parts(World *w, const Loader *loader, Unimplemented *missing, unsigned uses, DiagList *diags);
 /* --size WxH: both from 1 to 8192. */
 bool option_size(const char *s, int *width, int *height);
-/* mkdir -p: the folder and those above it that are missing (snap and
- * play's --out); false with errno set. */
-bool make_folders(const char *path);
 /* qsort order of doubles, ascending. */
 int compare_doubles(const void *a, const void *b);
 

@@ -504,7 +504,7 @@ static int run_timeline(Player *p, SimClock *clock, const Timeline *tl, const Ti
     SnapshotSink sink = { out_dir, NULL };
     if (snaps->count) {
         char jpath[4096];
-        if (!make_folders(out_dir)) {
+        if (!make_folders(out_dir, 0777)) {
             fprintf(stderr, "vrml play: cannot make '%s': %s\n", out_dir, strerror(errno));
             goto done;
         }

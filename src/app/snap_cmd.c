@@ -236,7 +236,7 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
         fprintf(stderr, "vrml snap: out of memory\n");
         goto cleanup;
     }
-    if (!make_folders(out_dir)) {
+    if (!make_folders(out_dir, 0777)) {
         fprintf(stderr, "vrml snap: cannot make '%s': %s\n", out_dir, strerror(errno));
         goto cleanup;
     }

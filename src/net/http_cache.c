@@ -1,6 +1,7 @@
 /* The disk cache. See http_cache.h. */
 #define _POSIX_C_SOURCE 200809L /* mkdtemp, strdup */
 #include "http_cache.h"
+#include "../core/folders.h"
 
 #include <dirent.h>
 #include <errno.h>
@@ -10,20 +11,6 @@
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
-
-static bool make_folders(char *path)
-{
-    for (char *p = path + 1; *p; p++) {
-        if (*p != '/')
-            continue;
-        *p = '\0';
-        bool ok = mkdir(path, 0700) == 0 || errno == EEXIST;
-        *p = '/';
-        if (!ok)
-            return false;
-    }
-    return mkdir(path, 0700) == 0 || errno == EEXIST;
-}
 
 static char *user_cache_dir(void)
 {
@@ -78,7 +65,7 @@ bool http_cache_open(HttpCache *c, const char *dir, bool private_dir, char *why,
             snprintf(why, whyn, "no cache folder: neither XDG_CACHE_HOME nor HOME is set");
             return false;
         }
-        if (!make_folders(c->dir)) {
+        if (!make_folders(c->dir, 0700)) {
             snprintf(why, whyn, "cannot make the cache folder %s: %s", c->dir, strerror(errno));
             free(c->dir);
             c->dir = NULL;
