@@ -89,6 +89,10 @@ add_test(NAME snap_out_folders COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_o
 # vrml-snap does not link OpenImageIO (issue 15: it is opened when a
 # world first reads an image file)
 add_test(NAME snap_links_no_oiio COMMAND sh -c "! ldd \"$0\" | grep -i openimageio" $<TARGET_FILE:vrml-snap>)
+# no program links libcurl (issue 11: the URL loader opens libvrml_net_curl
+# at a world's first network URL)
+add_test(NAME programs_link_no_curl COMMAND sh -c "! ldd \"$0\" \"$1\" \"$2\" | grep -i libcurl"
+         $<TARGET_FILE:vrml> $<TARGET_FILE:vrml-snap> $<TARGET_FILE:vrml-play>)
 add_test(NAME snap_fields COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_fields.sh $<TARGET_FILE:vrml-snap>)
 # a world a Script animates, Math.random included (issue 9)
 add_test(NAME snap_determinism_script COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_determinism.sh
