@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The player loads Inlines while it runs (issue 11): the world's window
 # is there at once, its title saying "loading Inlines" while a part is on
-# the way (one the test server answers only after 30 s: --net-timeout 3
+# the way (one the test server answers only after 30 s: --net-timeout 6
 # ends it), and frames go on meanwhile; then the title says no more. Esc
 # while a part is on the way quits at once.
 #   play_inlines.sh VRML_PLAY
@@ -32,38 +32,42 @@ for _ in $(seq 100); do [ -s "$tmp/port" ] && break; sleep 0.1; done
 url="http://127.0.0.1:$(cat "$tmp/port")"
 fail=0
 start=$(date +%s.%N)
-"${play_env[@]}" "$play" "$url/slow.wrl" --size 320x240 --net-timeout 3 2>"$tmp/play.err" &
+"${play_env[@]}" "$play" "$url/slow.wrl" --size 320x240 --net-timeout 6 2>"$tmp/play.err" &
 ppid_=$!
 wid=$(timeout 20 xdotool search --sync --onlyvisible --name "vrml play" | head -1)
 if [ -z "$wid" ]; then
   echo "FAIL: no player window"; cat "$tmp/play.err"; exit 1
 fi
+# the first frame's title (a sanitizer build takes a while to draw it)
+for _ in $(seq 50); do
+  title=$(xdotool getwindowname "$wid")
+  case "$title" in *"loading Inlines"*) break ;; *) sleep 0.1 ;; esac
+done
 seen=$(awk "BEGIN { print $(date +%s.%N) - $start }")
-title=$(xdotool getwindowname "$wid")
 case "$title" in
-  *"loading Inlines"*) echo "ok   the window shows while a part loads (after ${seen} s): $title" ;;
+  *"loading Inlines"*) echo "ok   the world shows while a part loads (after ${seen} s): $title" ;;
   *) echo "FAIL: no 'loading Inlines' in the title while the slow part loads: $title"; fail=1 ;;
 esac
-awk "BEGIN { exit !($seen < 2.5) }" && echo "ok   the window came before the slow part's timeout" ||
-  { echo "FAIL: the window took ${seen} s (the part's timeout is 3 s)"; fail=1; }
-for _ in $(seq 100); do
+awk "BEGIN { exit !($seen < 5.5) }" && echo "ok   the world came before the slow part's timeout" ||
+  { echo "FAIL: the world took ${seen} s (the part's timeout is 6 s)"; fail=1; }
+for _ in $(seq 150); do
   title=$(xdotool getwindowname "$wid")
   case "$title" in *"loading"*) sleep 0.1 ;; *) break ;; esac
 done
 case "$title" in
-  *"loading"*) echo "FAIL: still loading after 10 s more: $title"; fail=1 ;;
+  *"loading"*) echo "FAIL: still loading after 15 s more: $title"; fail=1 ;;
   *) echo "ok   loading ends: $title" ;;
 esac
 xdotool key --window "$wid" Escape 2>/dev/null
 wait "$ppid_"
 ppid_=
-grep -q "Inline: '/slow/part.wrl': timed out after 3 s" "$tmp/play.err" && echo "ok   the slow part's warning" ||
+grep -q "Inline: '/slow/part.wrl': timed out after 6 s" "$tmp/play.err" && echo "ok   the slow part's warning" ||
   { echo "FAIL: no timeout warning:"; cat "$tmp/play.err"; fail=1; }
 
 # quitting while a part is on the way does not wait for it
 "${play_env[@]}" "$play" "$url/slow.wrl" --size 320x240 --net-timeout 25 2>"$tmp/play2.err" &
 ppid_=$!
-wid=$(timeout 20 xdotool search --sync --onlyvisible --name "loading Inlines" | head -1)
+wid=$(timeout 30 xdotool search --sync --onlyvisible --name "loading Inlines" | head -1)
 if [ -z "$wid" ]; then
   echo "FAIL: no loading player window"; cat "$tmp/play2.err"; exit 1
 fi
