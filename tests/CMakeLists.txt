@@ -94,12 +94,14 @@ add_test(NAME snap_links_no_oiio COMMAND sh -c "! ldd \"$0\" | grep -i openimage
 add_test(NAME programs_link_no_curl COMMAND sh -c "! ldd \"$0\" \"$1\" \"$2\" | grep -i libcurl"
          $<TARGET_FILE:vrml> $<TARGET_FILE:vrml-snap> $<TARGET_FILE:vrml-play>)
 add_test(NAME snap_fields COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_fields.sh $<TARGET_FILE:vrml-snap>)
+# Background panorama faces from six directions (issue 12, 6.5)
+add_test(NAME background_panorama COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/panorama.py $<TARGET_FILE:vrml-snap>)
 # a world a Script animates, Math.random included (issue 9)
 add_test(NAME snap_determinism_script COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_determinism.sh
          $<TARGET_FILE:vrml-snap> ${PROJECT_SOURCE_DIR}/worlds/script_orbit.wrl)
 set_tests_properties(test_render test_render_nodes test_animated test_geometry_events test_transparency
   test_render_warnings test_corpus_snap
-  snap_determinism snap_determinism_script snap_out_folders snap_fields PROPERTIES
+  snap_determinism snap_determinism_script snap_out_folders snap_fields background_panorama PROPERTIES
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/render/lsan.supp")
 
 # Worlds over http from a server the test starts (issue 11): Inlines,

@@ -117,8 +117,9 @@ static void test_only_the_parts_used(void **state)
     parsed_free(&p);
 }
 
-/* 6.5: Background's colours are drawn; only a panorama is missing. */
-static void test_background_only_with_a_panorama(void **state)
+/* 6.5: Background's colours and panorama are drawn (issue 12): no
+ * warning for either. */
+static void test_background_panorama_drawn(void **state)
 {
     (void)state;
     Parsed p;
@@ -127,8 +128,7 @@ static void test_background_only_with_a_panorama(void **state)
               "Background { skyColor [ 0 0 1 ] }\n"
               "Background { topUrl \"sky.png\" }\n",
               MISSING_ANY);
-    assert_int_equal(p.diags.count, 1);
-    expect_warning(&p.diags.items[0], 3, 1, "Background panorama images are not implemented yet");
+    assert_int_equal(p.diags.count, 0);
     parsed_free(&p);
     warn_text(&p, "#VRML V2.0 utf8\nBackground { groundColor [ 0 1 0 ] }\nViewpoint {}\n", MISSING_ANY);
     assert_int_equal(p.diags.count, 0);
@@ -169,7 +169,7 @@ int main(void)
         cmocka_unit_test(test_proto_definitions_only_when_instantiated),
         cmocka_unit_test(test_first_statement_in_file_order),
         cmocka_unit_test(test_only_the_parts_used),
-        cmocka_unit_test(test_background_only_with_a_panorama),
+        cmocka_unit_test(test_background_panorama_drawn),
         cmocka_unit_test(test_nodes_gained_later),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

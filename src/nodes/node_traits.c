@@ -4,17 +4,6 @@
 #include "catalog.h"
 #include "unimplemented.h"
 
-/* 6.5: a Background whose panorama the runtime would have to draw */
-static bool has_panorama(const Node *n)
-{
-    static const int urls[] = { F_Background_backUrl,  F_Background_bottomUrl, F_Background_frontUrl,
-                                F_Background_leftUrl,  F_Background_rightUrl,  F_Background_topUrl };
-    for (size_t k = 0; k < sizeof urls / sizeof *urls; k++)
-        if (n->values[urls[k]].u.mf.count > 0)
-            return true;
-    return false;
-}
-
 /* The issues that will implement each: media (Text,
  * Background images, MovieTexture, sound). */
 #define NOT_YET "is not implemented yet: "
@@ -25,11 +14,7 @@ static const NodeTraits traits[STANDARD_COUNT] = {
     [STANDARD_Anchor] = { .behaviour = &grouping_behaviour },
     [STANDARD_AudioClip] = { .missing = NOT_YET "no sound is loaded or played, and " NOT_SENT,
                              .missing_in = MISSING_EVENTS | MISSING_SOUND },
-    [STANDARD_Background] = { .behaviour = &background_behaviour,
-                              .missing = "panorama images are not implemented yet: only its sky and ground "
-                                         "colours are drawn",
-                              .missing_in = MISSING_DRAW,
-                              .missing_here = has_panorama },
+    [STANDARD_Background] = { .behaviour = &background_behaviour },
     [STANDARD_Billboard] = { .behaviour = &grouping_behaviour },
     [STANDARD_Box] = { .mesh = mesh_build_box },
     [STANDARD_Collision] = { .behaviour = &grouping_behaviour },

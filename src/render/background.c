@@ -2,6 +2,7 @@
 #include "background.h"
 
 #include "../nodes/catalog.h"
+#include "plan.h"
 #include "shaders.h"
 
 #include <string.h>
@@ -42,7 +43,30 @@ bool background_colours_cut(const Node *bg)
     return false;
 }
 
-void background_draw(Background *b, const Frame *f, const Mat4 *projection)
+/* The panorama's faces that have images, bound to texture units 1 to 6
+ * (BackgroundFace order); the mask of them. */
+static int bind_faces(Program *p, const Node *bg, Textures *ts)
+{
+    static const char *const names[BACKGROUND_FACES] = { "u_back", "u_bottom", "u_front",
+                                                         "u_left", "u_right", "u_top" };
+    int mask = 0;
+    size_t slots[BACKGROUND_FACES];
+    /* all made first: making one binds it to the active unit */
+    for (int face = 0; face < BACKGROUND_FACES; face++)
+        slots[face] = ts ? textures_for_face(ts, bg, face) : NO_INDEX;
+    for (int face = 0; face < BACKGROUND_FACES; face++) {
+        glUniform1i(program_loc(p, names[face]), 1 + face);
+        if (slots[face] == NO_INDEX)
+            continue;
+        glActiveTexture(GL_TEXTURE1 + (GLenum)face);
+        glBindTexture(GL_TEXTURE_2D, ts->items[slots[face]].id);
+        mask |= 1 << face;
+    }
+    glActiveTexture(GL_TEXTURE0);
+    return mask;
+}
+
+void background_draw(Background *b, const Frame *f, const Mat4 *projection, Textures *ts)
 {
     const Node *bg = f->background;
     if (!bg)
@@ -73,6 +97,7 @@ void background_draw(Background *b, const Frame *f, const Mat4 *projection)
     float m[16];
     mat4_to_float(&inv, m);
     glUniformMatrix4fv(program_loc(p, "u_inverse_rotation"), 1, GL_FALSE, m);
+    glUniform1i(program_loc(p, "u_faces"), bind_faces(p, bg, ts));
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE); /* a mirrored shape of the last frame left GL_CW */

@@ -488,7 +488,7 @@ bool renderer_draw(Renderer *r, const Frame *f, int width, int height, DiagList 
     glClearDepth(1.0);
     glClearStencil(0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-    background_draw(&r->background, f, &cam.projection);
+    background_draw(&r->background, f, &cam.projection, &r->textures);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     glDisable(GL_BLEND);

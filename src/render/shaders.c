@@ -329,6 +329,35 @@ const char background_fragment_shader[] =
     "  }\n"
     "  return colors[n - 1];\n"
     "}\n"
+    /* 6.5: the panorama's cube, faces in BackgroundFace order (back,
+     * bottom, front, left, right, top); each image the right way up seen
+     * from the centre: the side faces with +Y up, the top with +Z up,
+     * the bottom with -Z up. Sampled at its full size (no mipmaps: the
+     * face is chosen per pixel). */
+    "uniform int u_faces;\n"
+    "uniform sampler2D u_back, u_bottom, u_front, u_left, u_right, u_top;\n"
+    "vec4 panorama(vec3 d) {\n"
+    "  vec3 a = abs(d);\n"
+    "  int face; vec2 st;\n"
+    "  if (a.z >= a.x && a.z >= a.y) {\n"
+    "    face = d.z < 0.0 ? 2 : 0;\n"
+    "    st = vec2(d.z < 0.0 ? d.x : -d.x, d.y) / a.z;\n"
+    "  } else if (a.x >= a.y) {\n"
+    "    face = d.x < 0.0 ? 3 : 4;\n"
+    "    st = vec2(d.x < 0.0 ? -d.z : d.z, d.y) / a.x;\n"
+    "  } else {\n"
+    "    face = d.y > 0.0 ? 5 : 1;\n"
+    "    st = vec2(d.x, d.y > 0.0 ? d.z : -d.z) / a.y;\n"
+    "  }\n"
+    "  if ((u_faces & (1 << face)) == 0) return vec4(0.0);\n"
+    "  st = st * 0.5 + 0.5;\n"
+    "  if (face == 0) return textureLod(u_back, st, 0.0);\n"
+    "  if (face == 1) return textureLod(u_bottom, st, 0.0);\n"
+    "  if (face == 2) return textureLod(u_front, st, 0.0);\n"
+    "  if (face == 3) return textureLod(u_left, st, 0.0);\n"
+    "  if (face == 4) return textureLod(u_right, st, 0.0);\n"
+    "  return textureLod(u_top, st, 0.0);\n"
+    "}\n"
     "void main() {\n"
     "  vec3 d = normalize(v_dir);\n"
     "  float from_zenith = acos(clamp(d.y, -1.0, 1.0));\n"
@@ -336,6 +365,10 @@ const char background_fragment_shader[] =
     "  vec3 c = u_sky_count > 0 ? ramp(from_zenith, u_sky_count, u_sky, u_sky_angle) : vec3(0.0);\n"
     "  if (u_ground_count > 1 && from_nadir <= u_ground_angle[u_ground_count - 2])\n"
     "    c = ramp(from_nadir, u_ground_count, u_ground, u_ground_angle);\n"
+    "  if (u_faces != 0) {\n"
+    "    vec4 p = panorama(d);\n"
+    "    c = mix(c, p.rgb, p.a); /* its transparency shows the sky */\n"
+    "  }\n"
     "  frag = vec4(c, 1.0);\n"
     "}\n";
 

@@ -102,13 +102,12 @@ static bool fit(TextureImage *t, int max)
     return true;
 }
 
-/* 6.22: the first of its URLs that reads as an image (4.5.2), relative to
- * base (4.5.3: inside a PROTO too, the file that instantiates it).
+/* 6.22, 6.5: the first of urls that reads as an image (4.5.2), relative
+ * to base (4.5.3: inside a PROTO too, the file that instantiates it).
  * Without one, why the first URL failed goes to why. */
-static bool image_texture(const TextureImages *ti, const Node *t, const char *base, TextureImage *out, char *why,
-                          size_t whyn)
+static bool urls_image(const TextureImages *ti, const Value *urls, const char *base, TextureImage *out, char *why,
+                       size_t whyn)
 {
-    const Value *urls = &t->values[F_ImageTexture_url];
     for (size_t k = 0; k < urls->u.mf.count; k++) {
         const char *url = ((char **)urls->u.mf.data)[k];
         char reason[512] = "no image reader";
@@ -187,7 +186,8 @@ static void update_one(TextureImages *ti, const Node *t, const char *base, DiagL
     e->signature = t->changes;
     e->last_used = ti->frame;
     char why[600] = "";
-    e->ok = pixel ? pixel_texture(t, &e->image) : image_texture(ti, t, base, &e->image, why, sizeof why);
+    e->ok = pixel ? pixel_texture(t, &e->image)
+                  : urls_image(ti, &t->values[F_ImageTexture_url], base, &e->image, why, sizeof why);
     if (e->ok && !fit(&e->image, ti->max_size)) {
         free(e->image.rgba);
         memset(&e->image, 0, sizeof e->image);
@@ -208,9 +208,63 @@ static void update_one(TextureImages *ti, const Node *t, const char *base, DiagL
     }
 }
 
+uint64_t texture_images_face_key(const Node *background, int face)
+{
+    return node_key(background) | (uint64_t)(face + 1) << 56;
+}
+
+/* The fields of the panorama's faces, in BackgroundFace order. */
+static const int face_fields[BACKGROUND_FACES] = { F_Background_backUrl, F_Background_bottomUrl,
+                                                   F_Background_frontUrl, F_Background_leftUrl,
+                                                   F_Background_rightUrl, F_Background_topUrl };
+
+/* One face of a Background's panorama (6.5), up to date. */
+static void update_face(TextureImages *ti, const Node *bg, int face, const char *base, DiagList *diags)
+{
+    const Value *urls = &bg->values[face_fields[face]];
+    uint64_t key = texture_images_face_key(bg, face);
+    TextureEntry *e = find(ti, key);
+    if (e && e->signature == bg->changes) {
+        e->last_used = ti->frame;
+        return;
+    }
+    if (!e) {
+        if (!GROW(ti->items, ti->cap, ti->count + 1, 16))
+            return;
+        e = &ti->items[ti->count++];
+        memset(e, 0, sizeof *e);
+    }
+    free(e->image.rgba);
+    memset(e, 0, sizeof *e);
+    e->key = key;
+    e->signature = bg->changes;
+    e->last_used = ti->frame;
+    char why[600] = "";
+    e->ok = urls->u.mf.count && urls_image(ti, urls, base, &e->image, why, sizeof why);
+    if (e->ok && !fit(&e->image, ti->max_size)) {
+        free(e->image.rgba);
+        memset(&e->image, 0, sizeof e->image);
+        e->ok = false;
+    }
+    if (e->ok)
+        e->image.translucent = translucent(&e->image);
+    if (!e->ok && urls->u.mf.count && diags) {
+        const Node *at = bg;
+        while (at->owner)
+            at = at->owner;
+        diag_add(diags, DIAG_WARNING, base ? base : "(world)", at->line, at->col,
+                 "Background: none of its %s could be read as an image (%s); the sky and ground show there",
+                 bg->type->fields[face_fields[face]].name, why[0] ? why : "out of memory");
+    }
+}
+
 void texture_images_update(TextureImages *ti, const Frame *f, DiagList *diags)
 {
     ti->frame++;
+    const Node *bg = f->background;
+    for (int face = 0; bg && face < BACKGROUND_FACES; face++)
+        if (bg->values[face_fields[face]].u.mf.count)
+            update_face(ti, bg, face, f->scene ? scene_node_url(f->scene, bg) : f->base_url, diags);
     for (size_t k = 0; k < f->count; k++) {
         const Node *app = f->items[k].appearance;
         const Node *t = app ? node_in_field(app, WF_texture) : NULL;
@@ -231,7 +285,12 @@ void texture_images_update(TextureImages *ti, const Frame *f, DiagList *diags)
 
 TextureImage *texture_images_get(TextureImages *ti, const Node *t, uint32_t *signature)
 {
-    TextureEntry *e = find(ti, node_key(t));
+    return texture_images_get_key(ti, node_key(t), signature);
+}
+
+TextureImage *texture_images_get_key(TextureImages *ti, uint64_t key, uint32_t *signature)
+{
+    TextureEntry *e = find(ti, key);
     if (!e || !e->ok)
         return NULL;
     *signature = e->signature;

@@ -61,13 +61,21 @@ typedef struct {
 void texture_images_init(TextureImages *ti, const Loader *loader, const ImageReader *reader);
 void texture_images_free(TextureImages *ti);
 
-/* Makes the pixels of every PixelTexture and ImageTexture f draws that
- * are missing or out of date (warnings to diags, at f->base_url), and
- * drops those idle too long. */
+/* Makes the pixels of every PixelTexture and ImageTexture f draws, and
+ * of its Background's panorama, that are missing or out of date
+ * (warnings to diags, at the node's statement), and drops those idle too
+ * long. */
 void texture_images_update(TextureImages *ti, const Frame *f, DiagList *diags);
 /* The pixels of texture node t as the last update made them, or NULL
  * (not made, or none could be had); *signature: t's change count then. */
 TextureImage *texture_images_get(TextureImages *ti, const Node *t, uint32_t *signature);
+TextureImage *texture_images_get_key(TextureImages *ti, uint64_t key, uint32_t *signature);
+
+/* The bound Background's panorama (6.5): each face with URLs is made by
+ * texture_images_update as an image texture is (made again when the
+ * Background changes), kept under texture_images_face_key. */
+typedef enum { FACE_BACK, FACE_BOTTOM, FACE_FRONT, FACE_LEFT, FACE_RIGHT, FACE_TOP, BACKGROUND_FACES } BackgroundFace;
+uint64_t texture_images_face_key(const Node *background, int face);
 /* The GPU has the image's pixels: they are freed (what else is known
  * stays). */
 void texture_image_uploaded(TextureImage *img);

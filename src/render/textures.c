@@ -47,13 +47,21 @@ void textures_end_frame(Textures *ts)
 }
 
 /* Uploads the pixels: PixelTextures are small and exact, drawn nearest;
- * images are mipmapped. */
+ * images are mipmapped; a panorama's face (t NULL) is drawn at its full
+ * size, clamped to its edges. */
 static void upload(GpuTexture *g, const Node *t, const TextureImage *img, bool pixel)
 {
     glGenTextures(1, &g->id);
     glBindTexture(GL_TEXTURE_2D, g->id);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, img->width, img->height, 0, GL_RGBA, GL_UNSIGNED_BYTE, img->rgba);
+    if (!t) {
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        return;
+    }
     bool rs = t->values[pixel ? F_PixelTexture_repeatS : F_ImageTexture_repeatS].u.b;
     bool rt = t->values[pixel ? F_PixelTexture_repeatT : F_ImageTexture_repeatT].u.b;
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, rs ? GL_REPEAT : GL_CLAMP_TO_EDGE);
@@ -68,16 +76,10 @@ static void upload(GpuTexture *g, const Node *t, const TextureImage *img, bool p
     }
 }
 
-size_t textures_for(Textures *ts, const Node *t)
+/* The slot of the texture under key, made from img (t: its node, NULL
+ * for a panorama's face) when missing or out of date. */
+static size_t slot_for(Textures *ts, uint64_t key, TextureImage *img, uint32_t signature, const Node *t, bool pixel)
 {
-    bool pixel = t->type->standard == STANDARD_PixelTexture;
-    if (!pixel && t->type->standard != STANDARD_ImageTexture)
-        return NO_INDEX; /* MovieTexture: the media issue */
-    uint32_t signature = 0;
-    TextureImage *img = ts->images ? texture_images_get(ts->images, t, &signature) : NULL;
-    if (!img)
-        return NO_INDEX;
-    uint64_t key = node_key(t);
     size_t slot = NO_INDEX;
     for (size_t k = 0; k < ts->count && slot == NO_INDEX; k++)
         if (ts->items[k].key == key)
@@ -108,4 +110,22 @@ size_t textures_for(Textures *ts, const Node *t)
     upload(g, t, img, pixel);
     texture_image_uploaded(img);
     return slot;
+}
+
+size_t textures_for(Textures *ts, const Node *t)
+{
+    bool pixel = t->type->standard == STANDARD_PixelTexture;
+    if (!pixel && t->type->standard != STANDARD_ImageTexture)
+        return NO_INDEX; /* MovieTexture: the media issue */
+    uint32_t signature = 0;
+    TextureImage *img = ts->images ? texture_images_get(ts->images, t, &signature) : NULL;
+    return img ? slot_for(ts, node_key(t), img, signature, t, pixel) : NO_INDEX;
+}
+
+size_t textures_for_face(Textures *ts, const Node *background, int face)
+{
+    uint32_t signature = 0;
+    uint64_t key = texture_images_face_key(background, face);
+    TextureImage *img = ts->images ? texture_images_get_key(ts->images, key, &signature) : NULL;
+    return img ? slot_for(ts, key, img, signature, NULL, false) : NO_INDEX;
 }

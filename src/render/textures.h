@@ -1,5 +1,5 @@
 /* Textures on the GPU, one for each PixelTexture or ImageTexture node
- * drawn, uploaded from the pixels the image step made before the draw
+ * drawn and each face of the bound Background's panorama, uploaded from the pixels the image step made before the draw
  * (texture_images.h), keyed by node_key and made again when the node
  * changes. A texture no frame used for TEXTURES_IDLE_FRAMES frames is
  * dropped. */
@@ -44,5 +44,8 @@ void textures_end_frame(Textures *ts);
  * make. Uploaded pixels are freed in the image step. Indices stay valid
  * for the frame. */
 size_t textures_for(Textures *ts, const Node *t);
+/* The same for a face (BackgroundFace) of Background background's
+ * panorama. */
+size_t textures_for_face(Textures *ts, const Node *background, int face);
 
 #endif

@@ -1,0 +1,87 @@
+#!/usr/bin/env python3
+"""Background panorama faces (6.5), seen from six viewpoints: each face of
+the cube shows its own image, the right way round (the side faces with +Y
+up, the top with +Z up, the bottom with -Z up, each as if displayed
+normally in 2D), and an image's transparent texels show the sky.
+
+usage: panorama.py VRML_SNAP
+
+Each face's image is 2x2 texels: red 40 * face + 20 names the face, green
+the quadrant (0 top left, 1 top right, 2 bottom left, 3 bottom right:
+30 + 60 * quadrant), blue 200. With a 90 degree view at 200x200, the
+pixel (50, 50) looks at the face's top left texel's centre, (150, 150)
+at its bottom right one. The front face's top left texel is transparent:
+the sky (0 0 1) shows there."""
+import os, struct, subprocess, sys, tempfile, zlib
+
+snap = sys.argv[1]
+FACES = ["back", "bottom", "front", "left", "right", "top"]
+
+def png(path, rows, alpha):
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+    raw = b"".join(b"\0" + bytes(v for px in row for v in px) for row in rows)
+    with open(path, "wb") as f:
+        f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", len(rows[0]), len(rows), 8,
+                                                                         6 if alpha else 2, 0, 0, 0))
+                + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
+
+def read_png(path):
+    data = open(path, "rb").read()
+    pos, idat, w = 8, b"", 0
+    while pos < len(data):
+        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + n]
+        if kind == b"IHDR":
+            w, h, depth, ctype = struct.unpack(">IIBB", body[:10])
+            assert depth == 8 and ctype == 2, "8-bit RGB expected"
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + n
+    raw, bpp, stride = zlib.decompress(idat), 3, w * 3
+    rows, prev = [], bytearray(stride)
+    for y in range(h):
+        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            b, c = prev[i], prev[i - bpp] if i >= bpp else 0
+            if f == 1: line[i] = (line[i] + a) & 255
+            elif f == 2: line[i] = (line[i] + b) & 255
+            elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append(line)
+        prev = line
+    return lambda x, y: tuple(rows[y][x * 3:x * 3 + 3])
+
+tmp = tempfile.mkdtemp()
+for k, name in enumerate(FACES):
+    texel = lambda q: (40 * k + 20, 30 + 60 * q, 200, 0 if (name == "front" and q == 0) else 255)
+    png(os.path.join(tmp, name + ".png"), [[texel(0), texel(1)], [texel(2), texel(3)]], True)
+views = {"front": "0 1 0 0", "back": "0 1 0 3.14159265", "left": "0 1 0 1.57079633",
+         "right": "0 1 0 -1.57079633", "top": "1 0 0 1.57079633", "bottom": "1 0 0 -1.57079633"}
+with open(os.path.join(tmp, "world.wrl"), "w") as f:
+    f.write("#VRML V2.0 utf8\n")
+    f.write("Background { skyColor 0 0 1 %s }\n" % " ".join('%sUrl "%s.png"' % (n, n) for n in FACES))
+    for name, rot in views.items():
+        f.write("DEF %s Viewpoint { fieldOfView 1.57079633 orientation %s }\n" % (name.upper(), rot))
+fails = 0
+for name in views:
+    out = os.path.join(tmp, "out-" + name)
+    r = subprocess.run([snap, os.path.join(tmp, "world.wrl"), "--at", "0", "--size", "200x200",
+                        "--viewpoint", name.upper(), "--out", out], capture_output=True, text=True)
+    if r.returncode != 0 or r.stderr:
+        print("FAIL %s: exit %d: %s" % (name, r.returncode, r.stderr)); fails += 1; continue
+    pixel = read_png(os.path.join(out, "0000.png"))
+    k = FACES.index(name)
+    for q, (x, y) in enumerate([(50, 50), (150, 50), (50, 150), (150, 150)]):
+        want = (0, 0, 255) if (name == "front" and q == 0) else (40 * k + 20, 30 + 60 * q, 200)
+        got = pixel(x, y)
+        if any(abs(g - w) > 2 for g, w in zip(got, want)):
+            print("FAIL %s, quadrant %d at (%d, %d): %s, wanted %s" % (name, q, x, y, got, want)); fails += 1
+        else:
+            print("ok   %s, quadrant %d: %s" % (name, q, got))
+print("panorama: %d failed" % fails)
+sys.exit(1 if fails else 0)
