@@ -3,7 +3,6 @@
 
 #include "../core/alloc.h"
 #include "../core/parser.h"
-#include "../core/resource.h"
 #include "../core/url.h"
 #include "behaviours.h"
 #include "catalog.h"
