@@ -56,11 +56,10 @@ static int bind_faces(Program *p, const Node *bg, Textures *ts)
         slots[face] = ts ? textures_for_face(ts, bg, face) : NO_INDEX;
     for (int face = 0; face < BACKGROUND_FACES; face++) {
         glUniform1i(program_loc(p, names[face]), 1 + face);
-        if (slots[face] == NO_INDEX)
-            continue;
         glActiveTexture(GL_TEXTURE1 + (GLenum)face);
-        glBindTexture(GL_TEXTURE_2D, ts->items[slots[face]].id);
-        mask |= 1 << face;
+        /* none: nothing a later pass renders into stays bound for it */
+        glBindTexture(GL_TEXTURE_2D, slots[face] == NO_INDEX ? 0 : ts->items[slots[face]].id);
+        mask |= (slots[face] != NO_INDEX) << face;
     }
     glActiveTexture(GL_TEXTURE0);
     return mask;

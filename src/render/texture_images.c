@@ -218,13 +218,36 @@ static const int face_fields[BACKGROUND_FACES] = { F_Background_backUrl, F_Backg
                                                    F_Background_frontUrl, F_Background_leftUrl,
                                                    F_Background_rightUrl, F_Background_topUrl };
 
-/* One face of a Background's panorama (6.5), up to date. */
+/* What a face is made from: its URLs (FNV-1a over them), so that other
+ * fields changing (an animated skyColor, isBound) leave it be. */
+static uint32_t urls_signature(const Value *urls)
+{
+    uint32_t h = 2166136261u;
+    for (size_t k = 0; k < urls->u.mf.count; k++)
+        for (const char *c = ((char **)urls->u.mf.data)[k];; c++) {
+            h = (h ^ (unsigned char)*c) * 16777619u;
+            if (!*c)
+                break;
+        }
+    return h;
+}
+
+/* One face of a Background's panorama (6.5), up to date: made again when
+ * its URLs change, gone when it has none. */
 static void update_face(TextureImages *ti, const Node *bg, int face, const char *base, DiagList *diags)
 {
     const Value *urls = &bg->values[face_fields[face]];
     uint64_t key = texture_images_face_key(bg, face);
     TextureEntry *e = find(ti, key);
-    if (e && e->signature == bg->changes) {
+    uint32_t signature = urls_signature(urls);
+    if (!urls->u.mf.count) {
+        if (e) {
+            free(e->image.rgba);
+            *e = ti->items[--ti->count];
+        }
+        return;
+    }
+    if (e && e->signature == signature) {
         e->last_used = ti->frame;
         return;
     }
@@ -237,10 +260,10 @@ static void update_face(TextureImages *ti, const Node *bg, int face, const char 
     free(e->image.rgba);
     memset(e, 0, sizeof *e);
     e->key = key;
-    e->signature = bg->changes;
+    e->signature = signature;
     e->last_used = ti->frame;
     char why[600] = "";
-    e->ok = urls->u.mf.count && urls_image(ti, urls, base, &e->image, why, sizeof why);
+    e->ok = urls_image(ti, urls, base, &e->image, why, sizeof why);
     if (e->ok && !fit(&e->image, ti->max_size)) {
         free(e->image.rgba);
         memset(&e->image, 0, sizeof e->image);
@@ -248,7 +271,7 @@ static void update_face(TextureImages *ti, const Node *bg, int face, const char 
     }
     if (e->ok)
         e->image.translucent = translucent(&e->image);
-    if (!e->ok && urls->u.mf.count && diags) {
+    if (!e->ok && diags) {
         const Node *at = bg;
         while (at->owner)
             at = at->owner;
@@ -263,8 +286,7 @@ void texture_images_update(TextureImages *ti, const Frame *f, DiagList *diags)
     ti->frame++;
     const Node *bg = f->background;
     for (int face = 0; bg && face < BACKGROUND_FACES; face++)
-        if (bg->values[face_fields[face]].u.mf.count)
-            update_face(ti, bg, face, f->scene ? scene_node_url(f->scene, bg) : f->base_url, diags);
+        update_face(ti, bg, face, f->scene ? scene_node_url(f->scene, bg) : f->base_url, diags);
     for (size_t k = 0; k < f->count; k++) {
         const Node *app = f->items[k].appearance;
         const Node *t = app ? node_in_field(app, WF_texture) : NULL;

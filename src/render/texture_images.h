@@ -72,8 +72,9 @@ TextureImage *texture_images_get(TextureImages *ti, const Node *t, uint32_t *sig
 TextureImage *texture_images_get_key(TextureImages *ti, uint64_t key, uint32_t *signature);
 
 /* The bound Background's panorama (6.5): each face with URLs is made by
- * texture_images_update as an image texture is (made again when the
- * Background changes), kept under texture_images_face_key. */
+ * texture_images_update as an image texture is (made again when its URLs
+ * change), kept under texture_images_face_key (the face in the key's top
+ * byte, above the scene serials, which stay far below 2^24). */
 typedef enum { FACE_BACK, FACE_BOTTOM, FACE_FRONT, FACE_LEFT, FACE_RIGHT, FACE_TOP, BACKGROUND_FACES } BackgroundFace;
 uint64_t texture_images_face_key(const Node *background, int face);
 /* The GPU has the image's pixels: they are freed (what else is known

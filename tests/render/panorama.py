@@ -84,5 +84,29 @@ for name in views:
             print("FAIL %s, quadrant %d at (%d, %d): %s, wanted %s" % (name, q, x, y, got, want)); fails += 1
         else:
             print("ok   %s, quadrant %d: %s" % (name, q, got))
+# A face is made again only when its URLs change: other fields changing
+# (skyColor sent in three times) neither read its image again nor repeat
+# the warning of one that cannot be read; a face whose URLs are cleared
+# shows the sky at once.
+with open(os.path.join(tmp, "changing.wrl"), "w") as f:
+    f.write('#VRML V2.0 utf8\nDEF BG Background { skyColor 0 0 1 frontUrl "front.png" backUrl "missing.png" }\n'
+            'Viewpoint { fieldOfView 1.57079633 }\n')
+with open(os.path.join(tmp, "changing.txt"), "w") as f:
+    f.write("0.1 set BG.set_skyColor [ 0 0 1 ]\n0.2 set BG.set_skyColor [ 0 0 1 ]\n"
+            "0.3 set BG.set_skyColor [ 0 0 1 ]\n0.4 set BG.set_frontUrl [ ]\n")
+out = os.path.join(tmp, "out-changing")
+r = subprocess.run([snap, os.path.join(tmp, "changing.wrl"), "--at", "0,0.15,0.25,0.35,0.45", "--size", "200x200",
+                    "--timeline", os.path.join(tmp, "changing.txt"), "--out", out], capture_output=True, text=True)
+warned = r.stderr.count("none of its backUrl could be read")
+if r.returncode != 0 or warned != 1:
+    print("FAIL changing: exit %d, %d warnings for backUrl (wanted 1): %s" % (r.returncode, warned, r.stderr)); fails += 1
+else:
+    print("ok   the missing face is warned of once")
+    before, after = read_png(os.path.join(out, "0003.png"))(150, 150), read_png(os.path.join(out, "0004.png"))(150, 150)
+    if abs(before[0] - 100) > 2 or after != (0, 0, 255):
+        print("FAIL changing: the front face at 0.35 %s (wanted red 100), at 0.45 %s (wanted the sky)" % (before, after))
+        fails += 1
+    else:
+        print("ok   a face whose URLs are cleared shows the sky")
 print("panorama: %d failed" % fails)
 sys.exit(1 if fails else 0)
