@@ -163,38 +163,56 @@ static TextureEntry *find(const TextureImages *ti, uint64_t key)
     return NULL;
 }
 
-/* The texture node t of a shape, up to date. */
-static void update_one(TextureImages *ti, const Node *t, const char *base, DiagList *diags)
+/* A made entry's image within the GPU's size, and whether it shows
+ * through; none when memory runs out halving it. */
+static void fit_made(TextureEntry *e, int max_size)
 {
-    bool pixel = t->type->standard == STANDARD_PixelTexture;
-    if (!pixel && t->type->standard != STANDARD_ImageTexture)
-        return; /* MovieTexture: the media issue */
-    TextureEntry *e = find(ti, node_key(t));
-    if (e && e->signature == t->changes) {
-        e->last_used = ti->frame;
-        return;
-    }
-    if (!e) {
-        if (!GROW(ti->items, ti->cap, ti->count + 1, 16))
-            return;
-        e = &ti->items[ti->count++];
-        memset(e, 0, sizeof *e);
-    }
-    free(e->image.rgba);
-    memset(e, 0, sizeof *e);
-    e->key = node_key(t);
-    e->signature = t->changes;
-    e->last_used = ti->frame;
-    char why[600] = "";
-    e->ok = pixel ? pixel_texture(t, &e->image)
-                  : urls_image(ti, &t->values[F_ImageTexture_url], base, &e->image, why, sizeof why);
-    if (e->ok && !fit(&e->image, ti->max_size)) {
+    if (e->ok && !fit(&e->image, max_size)) {
         free(e->image.rgba);
         memset(&e->image, 0, sizeof e->image);
         e->ok = false;
     }
     if (e->ok)
         e->image.translucent = translucent(&e->image);
+}
+
+/* The entry for key, emptied to be made from what signature names; NULL
+ * when it is up to date already (then used this frame) or memory runs
+ * out. */
+static TextureEntry *entry_to_make(TextureImages *ti, uint64_t key, uint32_t signature)
+{
+    TextureEntry *e = find(ti, key);
+    if (e && e->signature == signature) {
+        e->last_used = ti->frame;
+        return NULL;
+    }
+    if (!e) {
+        if (!GROW(ti->items, ti->cap, ti->count + 1, 16))
+            return NULL;
+        e = &ti->items[ti->count++];
+    } else {
+        free(e->image.rgba);
+    }
+    memset(e, 0, sizeof *e);
+    e->key = key;
+    e->signature = signature;
+    e->last_used = ti->frame;
+    return e;
+}
+
+/* The texture node t of a shape, up to date. */
+static void update_one(TextureImages *ti, const Node *t, const char *base, DiagList *diags)
+{
+    bool pixel = t->type->standard == STANDARD_PixelTexture;
+    if (!pixel && t->type->standard != STANDARD_ImageTexture)
+        return; /* MovieTexture: the media issue */
+    TextureEntry *e = entry_to_make(ti, node_key(t), t->changes);
+    if (!e)
+        return;
+    char why[600] = "";
+    e->ok = pixel ? pixel_texture(t, &e->image)
+                  : urls_image(ti, &t->values[F_ImageTexture_url], base, &e->image, why, sizeof why);
+    fit_made(e, ti->max_size);
     size_t urls = pixel ? 0 : t->values[F_ImageTexture_url].u.mf.count;
     if (!e->ok && urls && diags) {
         /* at the statement of the file that holds it: a node copied into
@@ -247,30 +265,11 @@ static void update_face(TextureImages *ti, const Node *bg, int face, const char 
         }
         return;
     }
-    if (e && e->signature == signature) {
-        e->last_used = ti->frame;
+    if (!(e = entry_to_make(ti, key, signature)))
         return;
-    }
-    if (!e) {
-        if (!GROW(ti->items, ti->cap, ti->count + 1, 16))
-            return;
-        e = &ti->items[ti->count++];
-        memset(e, 0, sizeof *e);
-    }
-    free(e->image.rgba);
-    memset(e, 0, sizeof *e);
-    e->key = key;
-    e->signature = signature;
-    e->last_used = ti->frame;
     char why[600] = "";
     e->ok = urls_image(ti, urls, base, &e->image, why, sizeof why);
-    if (e->ok && !fit(&e->image, ti->max_size)) {
-        free(e->image.rgba);
-        memset(&e->image, 0, sizeof e->image);
-        e->ok = false;
-    }
-    if (e->ok)
-        e->image.translucent = translucent(&e->image);
+    fit_made(e, ti->max_size);
     if (!e->ok && diags) {
         const Node *at = bg;
         while (at->owner)
