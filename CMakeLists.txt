@@ -51,6 +51,7 @@ add_library(vrml_core STATIC
   src/core/registry.c
   src/core/resource.c
   src/core/scene.c
+  src/core/string_hash.c
   src/core/text_buffer.c
   src/core/url.c
   src/core/url_loader.c
@@ -70,7 +71,8 @@ target_compile_definitions(vrml_core PRIVATE VRML_PLUGIN_DIR="${CMAKE_BINARY_DIR
 find_package(PkgConfig REQUIRED)
 # 7.85: CURLOPT_PROTOCOLS_STR, the sandbox's protocol limit
 pkg_check_modules(CURL REQUIRED IMPORTED_TARGET libcurl>=7.85)
-add_library(vrml_net_curl SHARED src/net/curl_fetch.c src/net/http_cache.c src/core/folders.c)
+add_library(vrml_net_curl SHARED src/net/curl_fetch.c src/net/http_cache.c src/core/folders.c
+  src/core/string_hash.c)
 set_target_properties(vrml_net_curl PROPERTIES C_VISIBILITY_PRESET hidden)
 target_link_libraries(vrml_net_curl PRIVATE PkgConfig::CURL)
 add_dependencies(vrml_core vrml_net_curl)

@@ -1,5 +1,6 @@
-/* Open addressing with linear probing; FNV-1a hashes. */
+/* Open addressing with linear probing; FNV-1a hashes (string_hash.h). */
 #include "name_map.h"
+#include "string_hash.h"
 
 #include <stdint.h>
 #include <stdlib.h>
@@ -16,13 +17,7 @@ void name_map_free(NameMap *m)
     name_map_init(m);
 }
 
-static uint64_t hash(const char *s)
-{
-    uint64_t h = 1469598103934665603ull;
-    for (; *s; s++)
-        h = (h ^ (unsigned char)*s) * 1099511628211ull;
-    return h;
-}
+static uint64_t hash(const char *s) { return string_hash(STRING_HASH_START, s); }
 
 static size_t slot(const NameMap *m, const char *key)
 {

@@ -2,6 +2,7 @@
 #include "url_loader.h"
 #include "alloc.h"
 #include "plugin.h"
+#include "string_hash.h"
 #include "url.h"
 
 #include <pthread.h>
@@ -207,14 +208,6 @@ void url_loader_wait(UrlLoader *u)
     u->job = NULL;
 }
 
-static uint64_t fnv1a(const char *s)
-{
-    uint64_t h = 0xcbf29ce484222325u;
-    for (; *s; s++)
-        h = (h ^ (unsigned char)*s) * 0x100000001b3u;
-    return h;
-}
-
 /* The name a data: URL's resource goes by (in diagnostics, and as the
  * base of what it names): itself when short, else its start and a hash
  * of all of it, so that two are never taken for one file; then "@" and a
@@ -224,9 +217,9 @@ static char *data_name(const char *url, const char *base)
 {
     char buf[128];
     int n = strlen(url) <= 64 ? snprintf(buf, sizeof buf, "%s", url)
-                              : snprintf(buf, sizeof buf, "%.48s...(%016llx)", url, (unsigned long long)fnv1a(url));
+                              : snprintf(buf, sizeof buf, "%.48s...(%016llx)", url, (unsigned long long)string_hash(STRING_HASH_START, url));
     if (base && n > 0 && (size_t)n < sizeof buf)
-        snprintf(buf + n, sizeof buf - (size_t)n, "@%08llx", (unsigned long long)(fnv1a(base) & 0xffffffffu));
+        snprintf(buf + n, sizeof buf - (size_t)n, "@%08llx", (unsigned long long)(string_hash(STRING_HASH_START, base) & 0xffffffffu));
     return str_dup(buf);
 }
 

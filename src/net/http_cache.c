@@ -2,6 +2,7 @@
 #define _POSIX_C_SOURCE 200809L /* mkdtemp, strdup */
 #include "http_cache.h"
 #include "../core/folders.h"
+#include "../core/string_hash.h"
 
 #include <dirent.h>
 #include <errno.h>
@@ -106,15 +107,11 @@ void http_cache_close(HttpCache *c)
     memset(c, 0, sizeof *c);
 }
 
-/* The file name of url's entry: FNV-1a, 64 bits, twice (two offsets),
- * as 32 hex digits. The meta holds the URL, so a clash is a miss. */
+/* The file name of url's entry: two string hashes from two starts, as
+ * 32 hex digits. The meta holds the URL, so a clash is a miss. */
 static void entry_name(const char *url, char out[33])
 {
-    uint64_t a = 0xcbf29ce484222325u, b = 0x84222325cbf29ce4u;
-    for (const unsigned char *p = (const unsigned char *)url; *p; p++) {
-        a = (a ^ *p) * 0x100000001b3u;
-        b = (b ^ *p) * 0x100000001b3u;
-    }
+    uint64_t a = string_hash(STRING_HASH_START, url), b = string_hash(0x84222325cbf29ce4u, url);
     snprintf(out, 33, "%016llx%016llx", (unsigned long long)a, (unsigned long long)b);
 }
 

@@ -1,5 +1,6 @@
 /* Texture pixels without GL (texture_images.h). */
 #include "texture_images.h"
+#include "../core/string_hash.h"
 
 #include "../core/alloc.h"
 #include "../nodes/catalog.h"
@@ -236,18 +237,14 @@ static const int face_fields[BACKGROUND_FACES] = { F_Background_backUrl, F_Backg
                                                    F_Background_frontUrl, F_Background_leftUrl,
                                                    F_Background_rightUrl, F_Background_topUrl };
 
-/* What a face is made from: its URLs (FNV-1a over them), so that other
- * fields changing (an animated skyColor, isBound) leave it be. */
+/* What a face is made from: its URLs, so that other fields changing (an
+ * animated skyColor, isBound) leave it be. */
 static uint32_t urls_signature(const Value *urls)
 {
-    uint32_t h = 2166136261u;
+    uint64_t h = STRING_HASH_START;
     for (size_t k = 0; k < urls->u.mf.count; k++)
-        for (const char *c = ((char **)urls->u.mf.data)[k];; c++) {
-            h = (h ^ (unsigned char)*c) * 16777619u;
-            if (!*c)
-                break;
-        }
-    return h;
+        h = string_hash(h, ((char **)urls->u.mf.data)[k]);
+    return (uint32_t)(h ^ h >> 32);
 }
 
 /* One face of a Background's panorama (6.5), up to date: made again when
