@@ -55,6 +55,7 @@ add_library(vrml_core STATIC
   src/core/text_buffer.c
   src/core/url.c
   src/core/url_loader.c
+  src/core/utf8.c
   src/core/value.c
   src/core/value_print.c
   src/core/writer.c)
@@ -105,6 +106,8 @@ add_library(vrml_nodes STATIC
   src/nodes/catalog.c
   src/nodes/geometry_events.c
   src/nodes/env_sensors.c
+  src/nodes/fonts.c
+  src/nodes/glyph_shape.c
   src/nodes/grouping.c
   src/nodes/inline.c
   src/nodes/interaction.c
@@ -121,6 +124,7 @@ add_library(vrml_nodes STATIC
   src/nodes/mesh_indices.c
   src/nodes/mesh_lines.c
   src/nodes/mesh_primitives.c
+  src/nodes/mesh_text.c
   src/nodes/mesh_weld.c
   src/nodes/node_traits.c
   src/nodes/pick.c
@@ -130,7 +134,17 @@ add_library(vrml_nodes STATIC
   src/nodes/time_sensor.c
   src/nodes/triangulate.c
   src/nodes/viewer.c)
-target_link_libraries(vrml_nodes PUBLIC vrml_events vrml_script)
+# Text: fonts through fontconfig, outlines through FreeType, tessellated
+# by GLU's tessellator. libGLU is linked from its archive: only the
+# tessellator's objects come in, which call no GL, so no program gains
+# the GLVND libOpenGL that libGLU.so needs (and OSMesa must not meet).
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
+find_path(GLU_INCLUDE_DIR GL/glu.h REQUIRED)
+find_library(GLU_ARCHIVE NAMES libGLU.a REQUIRED)
+target_include_directories(vrml_nodes PRIVATE ${GLU_INCLUDE_DIR})
+target_link_libraries(vrml_nodes PUBLIC vrml_events vrml_script PkgConfig::FREETYPE PkgConfig::FONTCONFIG
+  ${GLU_ARCHIVE})
 
 # The lighting model's CPU reference: pure math, no GL.
 add_library(vrml_render_math STATIC src/render/lighting.c)

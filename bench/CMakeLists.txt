@@ -25,3 +25,6 @@ target_link_libraries(bench_pointer PRIVATE vrml_nodes)
 
 add_executable(bench_moving bench_moving.c)
 target_link_libraries(bench_moving PRIVATE vrml_headless)
+
+add_executable(bench_text bench_text.c)
+target_link_libraries(bench_text PRIVATE vrml_headless)

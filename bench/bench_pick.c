@@ -113,7 +113,7 @@ int main(int argc, char **argv)
         free(text);
     }
     Mesh m;
-    if (!s || !first_geometry(s) || !mesh_build(first_geometry(s), &m, &d, file)) {
+    if (!s || !first_geometry(s) || !mesh_build(first_geometry(s), NULL, &m, &d, file)) {
         diag_print(&d, stderr);
         return 1;
     }

@@ -11,7 +11,8 @@ packages=(
   libosmesa6-dev libglfw3-dev python3-glad  # rendering: headless and window
   libopenimageio-dev libpng-dev   # image files read; PNG snapshots written
   duktape-dev                     # ECMAScript for Script nodes (built from its source)
-  libfreetype-dev fontconfig fonts-dejavu-core  # Text
+  libfreetype-dev libfontconfig-dev fontconfig fonts-dejavu-core  # Text: fonts and outlines
+  libglu1-mesa-dev                # Text: GLU's tessellator (linked from its archive)
   xvfb xdotool                    # window tests (a display; the player driven by input)
 )
 sudo=

@@ -31,6 +31,7 @@ vrml_unit_test(test_inline)
 vrml_unit_test(test_writer)
 vrml_unit_test(test_events)
 vrml_unit_test(test_mesh)
+vrml_unit_test(test_text)
 vrml_unit_test(test_mesh_bvh)
 vrml_unit_test(test_viewer)
 vrml_unit_test(test_small_stack)
@@ -96,12 +97,14 @@ add_test(NAME programs_link_no_curl COMMAND sh -c "! ldd \"$0\" \"$1\" \"$2\" | 
 add_test(NAME snap_fields COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_fields.sh $<TARGET_FILE:vrml-snap>)
 # Background panorama faces from six directions (issue 12, 6.5)
 add_test(NAME background_panorama COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/panorama.py $<TARGET_FILE:vrml-snap>)
+# Text placement measured on images (issue 12, 6.47, 6.20.3)
+add_test(NAME text_placement COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/text_placement.py $<TARGET_FILE:vrml-snap>)
 # a world a Script animates, Math.random included (issue 9)
 add_test(NAME snap_determinism_script COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_determinism.sh
          $<TARGET_FILE:vrml-snap> ${PROJECT_SOURCE_DIR}/worlds/script_orbit.wrl)
 set_tests_properties(test_render test_render_nodes test_animated test_geometry_events test_transparency
   test_render_warnings test_corpus_snap
-  snap_determinism snap_determinism_script snap_out_folders snap_fields background_panorama PROPERTIES
+  snap_determinism snap_determinism_script snap_out_folders snap_fields background_panorama text_placement PROPERTIES
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/render/lsan.supp")
 
 # Worlds over http from a server the test starts (issue 11): Inlines,
@@ -136,7 +139,7 @@ endif()
 
 # `ctest -L fast`: the unit tests and golden traces, a few seconds, for
 # the edit loop (no corpus, no GL). CI runs everything.
-set_tests_properties(test_catalog_spec test_parser test_numbers test_number_text test_url test_inline test_writer test_events test_mesh test_mesh_bvh test_viewer test_small_stack test_unimplemented
+set_tests_properties(test_catalog_spec test_parser test_numbers test_number_text test_url test_inline test_writer test_events test_mesh test_text test_mesh_bvh test_viewer test_small_stack test_unimplemented
   test_world_changes test_scripts
   worlds_check golden_traces timeline_errors test_lighting test_sha256 test_cull test_plan
   PROPERTIES LABELS fast)

@@ -988,7 +988,6 @@ static void test_proto_instances_and_other_types(void **state)
     /* not geometry that meshes here */
     assert_false(try_build("Group { }", &m));
     assert_null(m.positions);
-    assert_false(try_build("Text { string \"a\" }", &m));
 }
 
 int main(void)

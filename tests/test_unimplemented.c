@@ -38,14 +38,15 @@ static void test_once_per_type_at_first(void **state)
     warn_text(&p,
               "#VRML V2.0 utf8\n"
               "Shape { geometry Box {} }\n"
-              "Shape { geometry Text { string \"a\" } }\n"
-              "Shape { geometry Text { string \"b\" } }\n"
+              "Sound { source AudioClip {} }\n"
+              "Sound { }\n"
               "Inline { url \"elsewhere.wrl\" }\n"
               "Inline { url \"elsewhere.wrl\" }\n",
               MISSING_ANY);
-    /* Inline is read now (issue 11): only Text */
-    assert_int_equal(p.diags.count, 1);
-    expect_warning(&p.diags.items[0], 3, 18, "Text is not implemented yet");
+    /* Inline is read now (issue 11), Text drawn (issue 12) */
+    assert_int_equal(p.diags.count, 2);
+    expect_warning(&p.diags.items[0], 3, 1, "Sound is not implemented yet");
+    expect_warning(&p.diags.items[1], 3, 16, "AudioClip is not implemented yet");
     parsed_free(&p);
 }
 
@@ -55,34 +56,34 @@ static void test_proto_definitions_only_when_instantiated(void **state)
     Parsed p;
     warn_text(&p,
               "#VRML V2.0 utf8\n"
-              "PROTO Unused [] { Shape { geometry Text {} } }\n"
-              "PROTO Label [] { Shape { geometry Text {} } }\n"
+              "PROTO Unused [] { Sound {} }\n"
+              "PROTO Label [] { Sound {} }\n"
               "PROTO Clip [] { AudioClip {} }\n"
               "Group {}\n"
               "Label {}\n",
               MISSING_ANY);
-    /* the instance on line 6 makes the Text; Clip is never used */
+    /* the instance on line 6 makes the Sound; Clip is never used */
     assert_int_equal(p.diags.count, 1);
-    expect_warning(&p.diags.items[0], 6, 1, "Text is not implemented yet");
+    expect_warning(&p.diags.items[0], 6, 1, "Sound is not implemented yet");
     parsed_free(&p);
 }
 
 /* An instance's copies are made after its field values, but the
- * instance's statement comes first in the file: the Text of its body is
- * told of there, not at the Text of its field value. */
+ * instance's statement comes first in the file: the Sound of its body is
+ * told of there, not at the Sound of its field value. */
 static void test_first_statement_in_file_order(void **state)
 {
     (void)state;
     Parsed p;
     warn_text(&p,
               "#VRML V2.0 utf8\n"
-              "PROTO Labelled [ field SFNode extra NULL ] { Shape { geometry Text {} } }\n"
+              "PROTO Labelled [ field SFNode extra NULL ] { Sound {} }\n"
               "Labelled {\n"
-              "  extra Shape { geometry Text {} }\n"
+              "  extra Sound {}\n"
               "}\n",
               MISSING_ANY);
     assert_int_equal(p.diags.count, 1);
-    expect_warning(&p.diags.items[0], 3, 1, "Text is not implemented yet");
+    expect_warning(&p.diags.items[0], 3, 1, "Sound is not implemented yet");
     parsed_free(&p);
 }
 
@@ -104,16 +105,16 @@ static void test_only_the_parts_used(void **state)
     expect_warning(&p.diags.items[0], 4, 16, "AudioClip is not implemented yet");
     expect_warning(&p.diags.items[1], 7, 41, "MovieTexture is not implemented yet");
     parsed_free(&p);
-    /* a snapshot, with no sound: no Sound */
+    /* a snapshot, with no sound: no Sound; Text is drawn (issue 12) */
     warn_text(&p, world, MISSING_DRAW | MISSING_EVENTS);
-    assert_int_equal(p.diags.count, 3);
-    expect_warning(&p.diags.items[0], 2, 18, "Text is not implemented yet");
+    assert_int_equal(p.diags.count, 2);
+    expect_warning(&p.diags.items[0], 4, 16, "AudioClip is not implemented yet");
     parsed_free(&p);
     /* a check: everything */
     warn_text(&p, world, MISSING_ANY);
-    assert_int_equal(p.diags.count, 4);
-    expect_warning(&p.diags.items[1], 4, 1, "Sound is not implemented yet");
-    expect_warning(&p.diags.items[3], 7, 41, "MovieTexture is not implemented yet");
+    assert_int_equal(p.diags.count, 3);
+    expect_warning(&p.diags.items[0], 4, 1, "Sound is not implemented yet");
+    expect_warning(&p.diags.items[2], 7, 41, "MovieTexture is not implemented yet");
     parsed_free(&p);
 }
 
@@ -141,12 +142,12 @@ static void test_nodes_gained_later(void **state)
 {
     (void)state;
     Parsed p;
-    warn_text(&p, "#VRML V2.0 utf8\nShape { geometry Text {} }\n", MISSING_ANY);
+    warn_text(&p, "#VRML V2.0 utf8\nSound {}\n", MISSING_ANY);
     Unimplemented u = { 0 };
     unimplemented_warn(&u, p.scene, 0, MISSING_ANY, &p.diags);
     assert_int_equal(p.diags.count, 2); /* warn_text's and this one's */
     size_t first = p.scene->node_count;
-    const char *more = "#VRML V2.0 utf8\nShape { geometry Text {} }\nSound {}\n";
+    const char *more = "#VRML V2.0 utf8\nGroup {}\nSound { source AudioClip {} }\n";
     Scene *gained = vrml_parse_memory(&p.reg, "more.wrl", more, strlen(more), &p.diags);
     assert_non_null(gained);
     Value roots;
@@ -155,7 +156,7 @@ static void test_nodes_gained_later(void **state)
     value_free(&roots);
     unimplemented_warn(&u, p.scene, first, MISSING_ANY, &p.diags);
     assert_int_equal(p.diags.count, 3);
-    expect_warning_in(&p.diags.items[2], "more.wrl", 3, 1, "Sound is not implemented yet");
+    expect_warning_in(&p.diags.items[2], "more.wrl", 3, 16, "AudioClip is not implemented yet");
     /* nothing new: nothing more */
     unimplemented_warn(&u, p.scene, 0, MISSING_ANY, &p.diags);
     assert_int_equal(p.diags.count, 3);

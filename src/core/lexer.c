@@ -2,6 +2,7 @@
 #include "lexer.h"
 
 #include "number_scan.h"
+#include "utf8.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -246,22 +247,14 @@ static bool scratch_reserve(Lexer *lx, size_t n)
 /* Checks that the bytes are UTF-8; warns once per file if not. */
 static void check_utf8(Lexer *lx, const unsigned char *s, size_t n, int line, int col)
 {
-    size_t i = 0;
-    while (i < n) {
-        unsigned char c = s[i];
-        size_t extra = c < 0x80 ? 0 : (c >> 5) == 6 ? 1 : (c >> 4) == 14 ? 2 : (c >> 3) == 30 ? 3 : 9;
-        if (extra == 9 || i + extra >= n + (extra ? 0 : 1))
-            goto bad;
-        for (size_t k = 1; k <= extra; k++)
-            if ((s[i + k] & 0xc0) != 0x80)
-                goto bad;
-        i += extra + 1;
-    }
-    return;
-bad:
-    if (!lx->warned_utf8)
-        lex_warning_at(lx, line, col, "string is not valid UTF-8 (spec 4.4.1 requires UTF-8)");
-    lx->warned_utf8 = true;
+    uint32_t cp;
+    for (size_t i = 0; i < n;)
+        if (!utf8_next((const char *)s, n, &i, &cp)) {
+            if (!lx->warned_utf8)
+                lex_warning_at(lx, line, col, "string is not valid UTF-8 (spec 4.4.1 requires UTF-8)");
+            lx->warned_utf8 = true;
+            return;
+        }
 }
 
 /* 5.9 SFString: \" and \\ are escapes. Any other backslash is kept with

@@ -12,17 +12,19 @@
 
 /* ---- Dispatch ---- */
 
-bool mesh_build(const Node *geometry, Mesh *out, DiagList *diags, const char *file)
+bool mesh_build(const Node *geometry, Fonts *fonts, Mesh *out, DiagList *diags, const char *file)
 {
     memset(out, 0, sizeof *out);
     const Node *n = mesh_resolve(geometry);
     if (!n)
         return false; /* an EXTERNPROTO without a body: warned of when read */
-    MeshBuildFn build = node_traits(n->type->standard)->mesh;
-    if (!build)
-        return false; /* Text: warned of when the world is read (unimplemented.h) */
-    if (build(n, out)) {
-        mesh_weld(out);
+    const NodeTraits *traits = node_traits(n->type->standard);
+    if (!traits->mesh)
+        return false; /* not geometry: warned of when read */
+    MeshEnv env = { fonts, diags, file, geometry };
+    if (traits->mesh(n, &env, out)) {
+        if (!traits->mesh_unique)
+            mesh_weld(out);
         return true;
     }
     mesh_free(out);

@@ -64,16 +64,20 @@ typedef struct {
 
 #define MESH_PI 3.14159265358979323846
 
+typedef struct Fonts Fonts; /* fonts.h */
+
 /* Builds the mesh of a geometry node (Box, Cone, Cylinder, Sphere,
- * IndexedFaceSet, ElevationGrid, Extrusion, IndexedLineSet, PointSet; a
- * PROTO instance stands for its first body node, 4.8.2). Returns false
- * and *out empty for other types (Text: the media issue; warned of when
- * the world is read, unimplemented.h), and with a warning in diags (when
- * not NULL) at the node's statement in file, out of memory or a mesh
- * over MESH_MAX_VERTICES. A node that describes nothing
- * (no coord, too few heights) gives true and an empty mesh. Bad indices
- * are skipped, never read out of bounds. */
-bool mesh_build(const Node *geometry, Mesh *out, DiagList *diags, const char *file);
+ * IndexedFaceSet, ElevationGrid, Extrusion, IndexedLineSet, PointSet,
+ * Text; a PROTO instance stands for its first body node, 4.8.2). Text
+ * takes its glyphs from fonts (NULL: Text is empty), which the caller
+ * keeps for as long as it builds meshes. Returns false and *out empty for
+ * other types, and with a warning in diags (when not NULL) at the node's
+ * statement in file, out of memory or a mesh over MESH_MAX_VERTICES;
+ * what a builder finds wrong in its fields (an unknown font) is warned
+ * of there too. A node that describes nothing (no coord, too few
+ * heights, no string) gives true and an empty mesh. Bad indices are
+ * skipped, never read out of bounds. */
+bool mesh_build(const Node *geometry, Fonts *fonts, Mesh *out, DiagList *diags, const char *file);
 void mesh_free(Mesh *m);
 /* What a mesh depends on: the geometry node and its coord, normal, color
  * and texCoord nodes; the number changes when one of them does
@@ -151,6 +155,10 @@ typedef struct {
 } MeshBuilder;
 
 void mesh_builder_init(MeshBuilder *b, bool normals, bool colors, bool texcoords);
+/* Room for this many vertices and indices in all, made at once (for a
+ * builder that knows its size); false, and failed set, when out of memory
+ * or over MESH_MAX_VERTICES. */
+bool mesh_builder_reserve(MeshBuilder *b, size_t vertices, size_t indices);
 /* Appends a vertex; attributes not chosen at init are ignored (may be
  * NULL). Returns its index (garbage once failed is set). */
 uint32_t mesh_builder_vertex(MeshBuilder *b, const float p[3], const float n[3],
@@ -204,16 +212,28 @@ void face_list_free(FaceList *fl);
 /* One past face f's last corner. */
 uint32_t face_list_face_end(const FaceList *fl, uint32_t f);
 
+/* What a builder has beside its node: where Text finds glyphs, and
+ * where warnings go (diags may be NULL), about statement (the geometry
+ * node as named, before mesh_resolve) in file. */
+typedef struct {
+    Fonts *fonts;
+    DiagList *diags;
+    const char *file;
+    const Node *statement;
+} MeshEnv;
+
 /* The builders, one per node type (mesh_primitives.c, mesh_faceset.c,
- * mesh_grid.c, mesh_extrusion.c, mesh_lines.c). n is already resolved. */
-bool mesh_build_box(const Node *n, Mesh *out);
-bool mesh_build_sphere(const Node *n, Mesh *out);
-bool mesh_build_cone(const Node *n, Mesh *out);
-bool mesh_build_cylinder(const Node *n, Mesh *out);
-bool mesh_build_indexed_face_set(const Node *n, Mesh *out);
-bool mesh_build_elevation_grid(const Node *n, Mesh *out);
-bool mesh_build_extrusion(const Node *n, Mesh *out);
-bool mesh_build_indexed_line_set(const Node *n, Mesh *out);
-bool mesh_build_point_set(const Node *n, Mesh *out);
+ * mesh_grid.c, mesh_extrusion.c, mesh_lines.c, mesh_text.c). n is
+ * already resolved. */
+bool mesh_build_box(const Node *n, const MeshEnv *env, Mesh *out);
+bool mesh_build_sphere(const Node *n, const MeshEnv *env, Mesh *out);
+bool mesh_build_cone(const Node *n, const MeshEnv *env, Mesh *out);
+bool mesh_build_cylinder(const Node *n, const MeshEnv *env, Mesh *out);
+bool mesh_build_indexed_face_set(const Node *n, const MeshEnv *env, Mesh *out);
+bool mesh_build_elevation_grid(const Node *n, const MeshEnv *env, Mesh *out);
+bool mesh_build_extrusion(const Node *n, const MeshEnv *env, Mesh *out);
+bool mesh_build_indexed_line_set(const Node *n, const MeshEnv *env, Mesh *out);
+bool mesh_build_point_set(const Node *n, const MeshEnv *env, Mesh *out);
+bool mesh_build_text(const Node *n, const MeshEnv *env, Mesh *out);
 
 #endif

@@ -37,6 +37,27 @@ static bool grow_vertices(MeshBuilder *b)
     return true;
 }
 
+bool mesh_builder_reserve(MeshBuilder *b, size_t vertices, size_t indices)
+{
+    if (b->failed || vertices > MESH_MAX_VERTICES || indices > UINT32_MAX) {
+        b->failed = true;
+        return false;
+    }
+    size_t c = b->vertex_cap;
+    bool ok = grow_to(&b->positions, &c, vertices, 3 * sizeof(float), 64);
+    c = b->vertex_cap;
+    ok = ok && (!b->with_normals || grow_to(&b->normals, &c, vertices, 3 * sizeof(float), 64));
+    c = b->vertex_cap;
+    ok = ok && (!b->with_colors || grow_to(&b->colors, &c, vertices, 3 * sizeof(float), 64));
+    c = b->vertex_cap;
+    ok = ok && (!b->with_texcoords || grow_to(&b->texcoords, &c, vertices, 2 * sizeof(float), 64));
+    if (ok)
+        b->vertex_cap = c;
+    ok = ok && GROW(b->indices, b->index_cap, indices, 64);
+    b->failed = !ok;
+    return ok;
+}
+
 uint32_t mesh_builder_vertex(MeshBuilder *b, const float p[3], const float n[3],
                              const float c[3], const float tc[2])
 {

@@ -302,8 +302,9 @@ static void add_cap(FaceList *fl, const ExtrusionFields *e, size_t first_point, 
     }
 }
 
-bool mesh_build_extrusion(const Node *n, Mesh *out)
+bool mesh_build_extrusion(const Node *n, const MeshEnv *env, Mesh *out)
 {
+    (void)env;
     ExtrusionFields e;
     e.cs = mesh_floats(n, F_Extrusion_crossSection, &e.cs_count);
     e.spine = mesh_floats(n, F_Extrusion_spine, &e.spine_count);

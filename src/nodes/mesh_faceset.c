@@ -55,8 +55,9 @@ static DefaultTexture default_texture(const IndexRuns *r, const float *points)
     return t;
 }
 
-bool mesh_build_indexed_face_set(const Node *n, Mesh *out)
+bool mesh_build_indexed_face_set(const Node *n, const MeshEnv *env, Mesh *out)
 {
+    (void)env;
     size_t point_count;
     const float *points = mesh_property(n, F_IndexedFaceSet_coord, STANDARD_Coordinate, F_Coordinate_point,
                                         &point_count);

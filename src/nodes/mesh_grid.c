@@ -15,8 +15,9 @@
 
 #include <stdlib.h>
 
-bool mesh_build_elevation_grid(const Node *n, Mesh *out)
+bool mesh_build_elevation_grid(const Node *n, const MeshEnv *env, Mesh *out)
 {
+    (void)env;
     int32_t xdim = n->values[F_ElevationGrid_xDimension].u.i, zdim = n->values[F_ElevationGrid_zDimension].u.i;
     float xspacing = n->values[F_ElevationGrid_xSpacing].u.f, zspacing = n->values[F_ElevationGrid_zSpacing].u.f;
     size_t height_count;

@@ -11,8 +11,9 @@
 
 #include "catalog.h"
 
-bool mesh_build_indexed_line_set(const Node *n, Mesh *out)
+bool mesh_build_indexed_line_set(const Node *n, const MeshEnv *env, Mesh *out)
 {
+    (void)env;
     size_t point_count;
     const float *points = mesh_property(n, F_IndexedLineSet_coord, STANDARD_Coordinate, F_Coordinate_point,
                                         &point_count);
@@ -42,8 +43,9 @@ bool mesh_build_indexed_line_set(const Node *n, Mesh *out)
     return mesh_builder_finish(&b, MESH_LINES, false, true, false, out);
 }
 
-bool mesh_build_point_set(const Node *n, Mesh *out)
+bool mesh_build_point_set(const Node *n, const MeshEnv *env, Mesh *out)
 {
+    (void)env;
     size_t point_count, color_count;
     const float *points = mesh_property(n, F_PointSet_coord, STANDARD_Coordinate, F_Coordinate_point, &point_count);
     const float *colors = mesh_property(n, F_PointSet_color, STANDARD_Color, F_Color_color, &color_count);

@@ -44,8 +44,9 @@ static const struct {
     { { 0, -1, 0 }, { 1, 0, 0 }, { 0, 0, 1 } },  /* bottom, +Z up */
 };
 
-bool mesh_build_box(const Node *n, Mesh *out)
+bool mesh_build_box(const Node *n, const MeshEnv *env, Mesh *out)
 {
+    (void)env;
     const float *size = n->values[F_Box_size].u.v;
     float half[3];
     for (int d = 0; d < 3; d++)
@@ -99,8 +100,9 @@ static const float PLUS_X[3] = { 1, 0, 0 }, PLUS_Z[3] = { 0, 0, 1 }, MINUS_Z[3] 
 
 /* ---- Cylinder ---- */
 
-bool mesh_build_cylinder(const Node *n, Mesh *out)
+bool mesh_build_cylinder(const Node *n, const MeshEnv *env, Mesh *out)
 {
+    (void)env;
     float radius = fabsf(n->values[F_Cylinder_radius].u.f);
     float half = fabsf(n->values[F_Cylinder_height].u.f) / 2.0f;
     MeshBuilder b;
@@ -147,8 +149,9 @@ static void cone_normal(double s, float radius, float height, float out[3])
         out[k] = (float)(len > 0.0 ? v[k] / len : (k == 1));
 }
 
-bool mesh_build_cone(const Node *n, Mesh *out)
+bool mesh_build_cone(const Node *n, const MeshEnv *env, Mesh *out)
 {
+    (void)env;
     float radius = fabsf(n->values[F_Cone_bottomRadius].u.f);
     float height = fabsf(n->values[F_Cone_height].u.f), half = height / 2.0f;
     MeshBuilder b;
@@ -183,8 +186,9 @@ bool mesh_build_cone(const Node *n, Mesh *out)
 
 /* ---- Sphere ---- */
 
-bool mesh_build_sphere(const Node *n, Mesh *out)
+bool mesh_build_sphere(const Node *n, const MeshEnv *env, Mesh *out)
 {
+    (void)env;
     float radius = fabsf(n->values[F_Sphere_radius].u.f);
     const uint32_t columns = MESH_CIRCLE_SEGMENTS + 1;
     MeshBuilder b;

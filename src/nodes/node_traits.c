@@ -43,7 +43,7 @@ static const NodeTraits traits[STANDARD_COUNT] = {
     [STANDARD_Sound] = { .missing = NOT_YET "nothing is heard", .missing_in = MISSING_SOUND },
     [STANDARD_Sphere] = { .mesh = mesh_build_sphere },
     [STANDARD_SphereSensor] = POINTER_SENSOR,
-    [STANDARD_Text] = { .missing = NOT_YET "it is not drawn", .missing_in = MISSING_DRAW },
+    [STANDARD_Text] = { .mesh = mesh_build_text, .mesh_unique = true },
     [STANDARD_TimeSensor] = { .behaviour = &time_sensor_behaviour },
     [STANDARD_TouchSensor] = POINTER_SENSOR,
     [STANDARD_Transform] = { .behaviour = &grouping_behaviour },

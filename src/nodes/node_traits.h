@@ -9,11 +9,15 @@
 #include "behaviours.h"
 #include "mesh.h"
 
-typedef bool (*MeshBuildFn)(const Node *n, Mesh *out);
+typedef bool (*MeshBuildFn)(const Node *n, const MeshEnv *env, Mesh *out);
 
 typedef struct {
     const NodeBehaviour *behaviour;
     MeshBuildFn mesh;
+    bool mesh_unique;             /* its builder's vertices are distinct
+                                     but for a rare few: mesh_weld, which
+                                     would find little to merge, is
+                                     skipped (Text) */
     const char *missing;          /* what is not implemented yet, a phrase
                                      after the type's name; NULL: none */
     unsigned missing_in;          /* MISSING_* (unimplemented.h) it affects */

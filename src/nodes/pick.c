@@ -1,6 +1,8 @@
 /* Picking and collision queries. See pick.h. */
 #include "pick.h"
 
+#include "fonts.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,6 +15,7 @@ void pick_cache_free(PickCache *c)
             mesh_bvh_free(c->slots[k].bvh);
         }
     free(c->slots);
+    fonts_free(c->fonts);
     memset(c, 0, sizeof *c);
 }
 
@@ -86,7 +89,9 @@ static PickMesh *cache_mesh(PickCache *c, const Node *geometry)
     m->signature = sig;
     m->used = true;
     /* what cannot be meshed was warned of by the renderer or the loader */
-    if (mesh_build(geometry, &m->mesh, NULL, NULL) && m->mesh.primitive == MESH_TRIANGLES)
+    if (!c->fonts)
+        c->fonts = fonts_new(); /* NULL (out of memory): no Text */
+    if (mesh_build(geometry, c->fonts, &m->mesh, NULL, NULL) && m->mesh.primitive == MESH_TRIANGLES)
         m->bvh = mesh_bvh_build(&m->mesh);
     return m;
 }

@@ -27,6 +27,7 @@ typedef struct {
 typedef struct {
     PickMesh *slots;     /* open addressing by key */
     size_t cap, count;
+    Fonts *fonts;        /* Text's glyphs (made at the first mesh) */
 } PickCache;
 
 void pick_cache_free(PickCache *c);

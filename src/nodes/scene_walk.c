@@ -178,7 +178,8 @@ static void walk_shape(Walk *w, const Node *n, const Mat4 *m)
     d->sensor_first = w->sensor_first;
     d->sensor_count = w->sensor_count;
     d->collision = w->collision;
-    d->collidable = w->collidable;
+    /* 6.47.3: Text does not take part in collision detection */
+    d->collidable = w->collidable && !is_type(d->geometry, STANDARD_Text);
 }
 
 /* 6.8: a Collision's proxy is collided with in place of its children,

@@ -1,6 +1,8 @@
 /* Meshes, batches and culled index buffers on the GPU (gpu_geometry.h). */
 #include "gpu_geometry.h"
 
+#include "../nodes/fonts.h"
+
 #include "../core/alloc.h"
 
 #include <stdlib.h>
@@ -60,6 +62,7 @@ void gpu_geometry_free(GpuGeometry *g)
     free(g->batches);
     free(g->index_keys);
     free(g->index_slots);
+    fonts_free(g->fonts);
     memset(g, 0, sizeof *g);
 }
 
@@ -240,8 +243,10 @@ size_t gpu_mesh_for(GpuGeometry *g, const Node *n, DiagList *diags, const char *
     }
     /* a failure warned of is not warned of again as the node changes */
     bool warned = slot != NO_INDEX && g->meshes[slot].warned;
+    if (!g->fonts)
+        g->fonts = fonts_new(); /* NULL (out of memory): no Text */
     Mesh m;
-    bool built = mesh_build(n, &m, warned ? NULL : diags, file);
+    bool built = mesh_build(n, g->fonts, &m, warned ? NULL : diags, file);
     if (slot == NO_INDEX) {
         if (!GROW(g->meshes, g->meshes_cap, g->nmeshes + 1, 64)) {
             mesh_free(&m);

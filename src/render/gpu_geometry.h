@@ -79,6 +79,7 @@ typedef struct {
     size_t index_cap;
     GpuBatch *batches;
     size_t nbatches, batches_cap;
+    Fonts *fonts;          /* Text's glyphs (made at the first mesh) */
 } GpuGeometry;
 
 void gpu_geometry_init(GpuGeometry *g);

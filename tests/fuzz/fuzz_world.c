@@ -21,12 +21,23 @@
 #include "../../src/events/world.h"
 #include "../../src/nodes/catalog.h"
 #include "../../src/nodes/interaction.h"
+#include "../../src/nodes/fonts.h"
 #include "../../src/nodes/mesh.h"
 #include "fuzz_registry.h"
 
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+
+/* One Fonts for the run, as a renderer keeps one: fontconfig starts once
+ * and glyphs made are reused (reachable to the end, not a leak). */
+static Fonts *run_fonts(void)
+{
+    static Fonts *fonts;
+    if (!fonts)
+        fonts = fonts_new();
+    return fonts;
+}
 
 static void mesh_every_geometry(const Scene *s)
 {
@@ -35,7 +46,7 @@ static void mesh_every_geometry(const Scene *s)
         if (!n || n->is_template || !(node_kinds(n) & NK_GEOMETRY))
             continue;
         Mesh m;
-        if (mesh_build(n, &m, NULL, NULL))
+        if (mesh_build(n, run_fonts(), &m, NULL, NULL))
             mesh_free(&m);
     }
 }
