@@ -131,6 +131,7 @@ add_library(vrml_nodes STATIC
   src/nodes/pointer_sensors.c
   src/nodes/unimplemented.c
   src/nodes/scene_walk.c
+  src/nodes/time_dependent.c
   src/nodes/time_sensor.c
   src/nodes/triangulate.c
   src/nodes/viewer.c)
