@@ -113,6 +113,7 @@ add_library(vrml_nodes STATIC
   src/nodes/interaction.c
   src/nodes/interpolators.c
   src/nodes/matrix.c
+  src/nodes/media.c
   src/nodes/mesh.c
   src/nodes/mesh_builder.c
   src/nodes/mesh_bvh.c
@@ -126,6 +127,7 @@ add_library(vrml_nodes STATIC
   src/nodes/mesh_primitives.c
   src/nodes/mesh_text.c
   src/nodes/mesh_weld.c
+  src/nodes/movie_texture.c
   src/nodes/node_traits.c
   src/nodes/pick.c
   src/nodes/pointer_sensors.c
@@ -146,6 +148,16 @@ find_library(GLU_ARCHIVE NAMES libGLU.a REQUIRED)
 target_include_directories(vrml_nodes PRIVATE ${GLU_INCLUDE_DIR})
 target_link_libraries(vrml_nodes PUBLIC vrml_events vrml_script PkgConfig::FREETYPE PkgConfig::FONTCONFIG
   ${GLU_ARCHIVE})
+
+# The movie decoder (MovieTexture frames, a movie's sound) through
+# FFmpeg, a shared library no program links: the media step opens it at a
+# world's first movie (src/media/movie_decode.h), so that runs without
+# movies never load FFmpeg's hundred libraries.
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
+add_library(vrml_movie_ffmpeg SHARED src/media/movie_ffmpeg.c)
+set_target_properties(vrml_movie_ffmpeg PROPERTIES C_VISIBILITY_PRESET hidden)
+target_link_libraries(vrml_movie_ffmpeg PRIVATE PkgConfig::FFMPEG)
+add_dependencies(vrml_nodes vrml_movie_ffmpeg)
 
 # The lighting model's CPU reference: pure math, no GL.
 add_library(vrml_render_math STATIC src/render/lighting.c)

@@ -13,6 +13,8 @@ packages=(
   duktape-dev                     # ECMAScript for Script nodes (built from its source)
   libfreetype-dev libfontconfig-dev fontconfig fonts-dejavu-core  # Text: fonts and outlines
   libglu1-mesa-dev                # Text: GLU's tessellator (linked from its archive)
+  libavformat-dev libavcodec-dev libswscale-dev  # MovieTexture (a plugin: FFmpeg)
+  ffmpeg                          # tests: movies made to measure
   xvfb xdotool                    # window tests (a display; the player driven by input)
 )
 sudo=

@@ -99,12 +99,15 @@ add_test(NAME snap_fields COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_fields
 add_test(NAME background_panorama COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/panorama.py $<TARGET_FILE:vrml-snap>)
 # Text placement measured on images (issue 12, 6.47, 6.20.3)
 add_test(NAME text_placement COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/text_placement.py $<TARGET_FILE:vrml-snap>)
+# MovieTexture frames by time on an MPEG-1 file made by ffmpeg (issue 12, 6.28)
+add_test(NAME movie_texture COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/movie_texture.py $<TARGET_FILE:vrml>
+         $<TARGET_FILE:vrml-snap>)
 # a world a Script animates, Math.random included (issue 9)
 add_test(NAME snap_determinism_script COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_determinism.sh
          $<TARGET_FILE:vrml-snap> ${PROJECT_SOURCE_DIR}/worlds/script_orbit.wrl)
 set_tests_properties(test_render test_render_nodes test_animated test_geometry_events test_transparency
   test_render_warnings test_corpus_snap
-  snap_determinism snap_determinism_script snap_out_folders snap_fields background_panorama text_placement PROPERTIES
+  snap_determinism snap_determinism_script snap_out_folders snap_fields background_panorama text_placement movie_texture PROPERTIES
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/render/lsan.supp")
 
 # Worlds over http from a server the test starts (issue 11): Inlines,

@@ -100,21 +100,20 @@ static void test_only_the_parts_used(void **state)
     Parsed p;
     /* a trace: only what changes the events sent */
     warn_text(&p, world, MISSING_EVENTS);
-    /* Scripts run (issue 9), sensors sense (issue 10) */
-    assert_int_equal(p.diags.count, 2);
+    /* Scripts run (issue 9), sensors sense (issue 10), movies play (issue 12) */
+    assert_int_equal(p.diags.count, 1);
     expect_warning(&p.diags.items[0], 4, 16, "AudioClip is not implemented yet");
-    expect_warning(&p.diags.items[1], 7, 41, "MovieTexture is not implemented yet");
     parsed_free(&p);
     /* a snapshot, with no sound: no Sound; Text is drawn (issue 12) */
     warn_text(&p, world, MISSING_DRAW | MISSING_EVENTS);
-    assert_int_equal(p.diags.count, 2);
+    assert_int_equal(p.diags.count, 1);
     expect_warning(&p.diags.items[0], 4, 16, "AudioClip is not implemented yet");
     parsed_free(&p);
     /* a check: everything */
     warn_text(&p, world, MISSING_ANY);
-    assert_int_equal(p.diags.count, 3);
+    assert_int_equal(p.diags.count, 2);
     expect_warning(&p.diags.items[0], 4, 1, "Sound is not implemented yet");
-    expect_warning(&p.diags.items[2], 7, 41, "MovieTexture is not implemented yet");
+    expect_warning(&p.diags.items[1], 4, 16, "AudioClip is not implemented yet");
     parsed_free(&p);
 }
 

@@ -78,6 +78,10 @@ struct Node {
                                    scene's) */
     bool inlined_bounds;        /* ... or, until then, the box of its
                                    bboxCenter and bboxSize (the player) */
+    struct NodeMedia *media;    /* MovieTexture, AudioClip: what their
+                                   behaviour loaded and where it plays
+                                   (src/nodes/media.h); NULL when none;
+                                   the behaviour's, not the node's */
 };
 
 typedef struct ProtoDef {

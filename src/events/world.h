@@ -167,7 +167,7 @@ typedef struct {
     void (*free)(void *data);
 } WorldExtension;
 
-#define WORLD_MAX_EXTENSIONS 4
+#define WORLD_MAX_EXTENSIONS 8
 /* Installs an extension (up to WORLD_MAX_EXTENSIONS, each ops once: a
  * second call replaces the data; the world frees data with ops->free).
  * Hooks run in the order installed. False when there is no room.

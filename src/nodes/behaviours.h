@@ -21,6 +21,7 @@ extern const NodeBehaviour viewpoint_behaviour;
 extern const NodeBehaviour geometry_events_behaviour;  /* geometry_events.c */
 extern const NodeBehaviour pointer_sensor_behaviour;   /* pointer_sensors.c */
 extern const NodeBehaviour inline_behaviour;           /* inline.c */
+extern const NodeBehaviour movie_texture_behaviour;    /* movie_texture.c */
 extern const NodeBehaviour script_behaviour;           /* src/script/script_node.c */
 
 #endif

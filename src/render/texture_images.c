@@ -4,6 +4,7 @@
 
 #include "../core/alloc.h"
 #include "../nodes/catalog.h"
+#include "../nodes/media.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -201,12 +202,41 @@ static TextureEntry *entry_to_make(TextureImages *ti, uint64_t key, uint32_t sig
     return e;
 }
 
+/* 6.28: the frame a MovieTexture shows now (its behaviour keeps where it
+ * is, media.h), made again when the frame or the node changes. One
+ * without a movie (none read, or no world running it) is untextured:
+ * its behaviour warned of it. */
+static void update_movie(TextureImages *ti, const Node *t)
+{
+    Movie *movie = t->media ? t->media->movie : NULL;
+    long index = 0;
+    const unsigned char *rgba = movie ? movie_frame(movie, t->media->time, &index) : NULL;
+    uint32_t signature = t->changes * 2654435761u ^ (uint32_t)index;
+    TextureEntry *e = entry_to_make(ti, node_key(t), signature);
+    if (!e || !rgba)
+        return; /* up to date, or none (e->ok false) */
+    size_t bytes = (size_t)movie->info.width * (size_t)movie->info.height * 4;
+    e->image.rgba = malloc(bytes);
+    if (!e->image.rgba)
+        return;
+    memcpy(e->image.rgba, rgba, bytes);
+    e->image.width = movie->info.width;
+    e->image.height = movie->info.height;
+    e->image.components = 3; /* frames are RGB */
+    e->ok = true;
+    fit_made(e, ti->max_size);
+}
+
 /* The texture node t of a shape, up to date. */
 static void update_one(TextureImages *ti, const Node *t, const char *base, DiagList *diags)
 {
     bool pixel = t->type->standard == STANDARD_PixelTexture;
+    if (t->type->standard == STANDARD_MovieTexture) {
+        update_movie(ti, t);
+        return;
+    }
     if (!pixel && t->type->standard != STANDARD_ImageTexture)
-        return; /* MovieTexture: the media issue */
+        return;
     TextureEntry *e = entry_to_make(ti, node_key(t), t->changes);
     if (!e)
         return;

@@ -62,8 +62,15 @@ static void upload(GpuTexture *g, const Node *t, const TextureImage *img, bool p
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         return;
     }
-    bool rs = t->values[pixel ? F_PixelTexture_repeatS : F_ImageTexture_repeatS].u.b;
-    bool rt = t->values[pixel ? F_PixelTexture_repeatT : F_ImageTexture_repeatT].u.b;
+    int standard = t->type->standard;
+    bool rs = t->values[pixel                                   ? F_PixelTexture_repeatS
+                        : standard == STANDARD_MovieTexture ? F_MovieTexture_repeatS
+                                                            : F_ImageTexture_repeatS]
+                  .u.b;
+    bool rt = t->values[pixel                                   ? F_PixelTexture_repeatT
+                        : standard == STANDARD_MovieTexture ? F_MovieTexture_repeatT
+                                                            : F_ImageTexture_repeatT]
+                  .u.b;
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, rs ? GL_REPEAT : GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, rt ? GL_REPEAT : GL_CLAMP_TO_EDGE);
     if (pixel) {
@@ -115,8 +122,8 @@ static size_t slot_for(Textures *ts, uint64_t key, TextureImage *img, uint32_t s
 size_t textures_for(Textures *ts, const Node *t)
 {
     bool pixel = t->type->standard == STANDARD_PixelTexture;
-    if (!pixel && t->type->standard != STANDARD_ImageTexture)
-        return NO_INDEX; /* MovieTexture: the media issue */
+    if (!pixel && t->type->standard != STANDARD_ImageTexture && t->type->standard != STANDARD_MovieTexture)
+        return NO_INDEX;
     uint32_t signature = 0;
     TextureImage *img = ts->images ? texture_images_get(ts->images, t, &signature) : NULL;
     return img ? slot_for(ts, node_key(t), img, signature, t, pixel) : NO_INDEX;
