@@ -7,6 +7,7 @@
 #include "test_util.h"
 
 #include "mesh_text.h"
+#include "../src/nodes/glyph_shape.h"
 
 #include <ft2build.h>
 #include FT_FREETYPE_H
@@ -386,6 +387,15 @@ static void test_lines_and_minor_justification(void **state)
     b = box_of(&m);
     near(b.hi[1] - b.lo[1], h[3] - h[1], EPS);
     mesh_free(&m);
+    /* spacing 0: the lines still go down, for the minor alignment too */
+    m = text_mesh(e, "string [\"H\" \"H\"] fontStyle FontStyle { spacing 0 justify [\"BEGIN\" \"BEGIN\"] }");
+    b = box_of(&m);
+    near(b.hi[1], 0, EPS);
+    mesh_free(&m);
+    m = text_mesh(e, "string [\"H\" \"H\"] fontStyle FontStyle { spacing 0 justify [\"BEGIN\" \"END\"] }");
+    b = box_of(&m);
+    near(b.lo[1], 0, EPS);
+    mesh_free(&m);
     /* BEGIN: the first line's top at 0; END: the last line's bottom */
     m = text_mesh(e, "string [\"H\" \"g\"] fontStyle FontStyle { justify [\"BEGIN\" \"BEGIN\"] }");
     b = box_of(&m);
@@ -599,15 +609,75 @@ static void test_bounds_and_bad_values(void **state)
     size_t n = 150000;
     char *body = malloc(n + 16);
     strcpy(body, "string \"");
-    memset(body + 8, 'i', n);
+    memset(body + 8, '-', n); /* a hyphen: a few vertices */
     strcpy(body + 8 + n, "\"");
     m = text_mesh(e, body);
-    assert_true(warned(e, "more than 100000 characters"));
-    Mesh i = text_mesh(e, "string \"i\"");
-    assert_int_equal(m.vertex_count, i.vertex_count * 100000);
+    assert_true(warned(e, "more than 100000 characters and lines"));
+    Mesh i = text_mesh(e, "string \"-\"");
+    /* the line counts as one of the 100,000 */
+    assert_true(i.vertex_count * 99999 < 2000000);
+    assert_int_equal(m.vertex_count, i.vertex_count * 99999);
     mesh_free(&i);
     mesh_free(&m);
     free(body);
+    /* the same node built again (a Script's string): not warned again */
+    Parsed parsed;
+    parsed_text(&parsed, "#VRML V2.0 utf8\nText { string \"x\" fontStyle FontStyle { justify \"SIDEWAYS\" } }\n");
+    before = e->warnings.count;
+    for (int k = 0; k < 3; k++) {
+        assert_true(mesh_build(top_node(parsed.scene, 0), e->fonts, &m, &e->warnings, "t.wrl"));
+        mesh_free(&m);
+    }
+    assert_int_equal(e->warnings.count, before + 1);
+    parsed_free(&parsed);
+    /* glyphs of many vertices: bounded by the vertices, 2,000,000 */
+    n = 20000;
+    body = malloc(3 * n + 64);
+    char *p = body + sprintf(body, "fontStyle FontStyle { family \"SANS\" } string \"");
+    for (size_t k = 0; k < n; k++)
+        p += sprintf(p, "\xe2\x98\x83"); /* U+2603, hundreds of vertices */
+    strcpy(p, "\"");
+    m = text_mesh(e, body);
+    assert_true(m.vertex_count > 1000000 && m.vertex_count <= 2000000);
+    assert_true(warned(e, "glyphs of more than 2000000 vertices"));
+    mesh_free(&m);
+    free(body);
+    /* a family list of thousands of unknown names: the first 16 tried */
+    n = 5000;
+    body = malloc(16 * n + 64);
+    p = body + sprintf(body, "string \"H\" fontStyle FontStyle { family [");
+    for (size_t k = 0; k < n; k++)
+        p += sprintf(p, "\"Nope%zu\" ", k);
+    strcpy(p, "] }");
+    m = text_mesh(e, body);
+    assert_true(warned(e, "\"Nope15\" are not installed; SERIF is used"));
+    assert_false(warned(e, "Nope16"));
+    mesh_free(&m);
+    free(body);
+}
+
+/* A contour that passes through its own start point: a corner like any
+ * other (FreeType ends each contour back at its start, and only that
+ * last point is the closing one). Two triangles of area 0.5 each, in
+ * ems of 100 units. */
+static void test_contour_through_its_start(void **state)
+{
+    (void)state;
+    FT_Vector points[] = { { 0, 0 }, { 100, 0 }, { 100, 100 }, { 0, 0 }, { -100, 0 }, { -100, -100 } };
+    char tags[] = { 1, 1, 1, 1, 1, 1 };
+    short ends[] = { 5 };
+    FT_Outline o = { .n_contours = 1, .n_points = 6, .points = points, .tags = tags, .contours = ends };
+    GlyphShape shape;
+    assert_true(glyph_shape(&o, 100, &shape));
+    double area = 0;
+    for (uint32_t t = 0; t < shape.index_count; t += 3) {
+        const float *a = &shape.points[2 * shape.triangles[t]], *b = &shape.points[2 * shape.triangles[t + 1]],
+                    *c = &shape.points[2 * shape.triangles[t + 2]];
+        area += ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) / 2;
+    }
+    near(area, 1.0, 1e-6);
+    free(shape.points);
+    free(shape.triangles);
 }
 
 /* No Fonts: Text is empty, nothing else breaks. */
@@ -638,6 +708,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_families_and_styles, env_setup, env_teardown),
         cmocka_unit_test_setup_teardown(test_bounds_and_bad_values, env_setup, env_teardown),
         cmocka_unit_test(test_without_fonts),
+        cmocka_unit_test(test_contour_through_its_start),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -35,8 +35,12 @@ typedef struct {
     char *warning;           /* to tell once; NULL: nothing (or told) */
 } Request;
 
+/* Bounds on what hostile FontStyles cost: a fontconfig match each. */
+#define FONTS_MAX_NAMES 16
+#define FONTS_MAX_REQUESTS 256
+
 struct Fonts {
-    bool started, broken;
+    bool started, broken, told_broken;
     FcConfig *config;
     FT_Library library;
     Font **fonts;
@@ -221,18 +225,19 @@ static Font *open_font(Fonts *f, FcPattern *m)
     return font;
 }
 
-/* A text for the request: the family list, style and language. */
+/* A text for the request: the family list, style and language, each
+ * with its length before it (so no two requests share one). */
 static char *request_key(const char *const *family, size_t n, const char *style, const char *language)
 {
-    size_t len = strlen(style) + strlen(language) + 3;
+    size_t len = strlen(style) + strlen(language) + 48;
     for (size_t k = 0; k < n; k++)
-        len += strlen(family[k]) + 1;
+        len += strlen(family[k]) + 21;
     char *key = malloc(len), *p = key;
     if (!key)
         return NULL;
     for (size_t k = 0; k < n; k++)
-        p += sprintf(p, "%s\x1f", family[k]);
-    sprintf(p, "\x1e%s\x1e%s", style, language);
+        p += sprintf(p, "%zu:%s", strlen(family[k]), family[k]);
+    sprintf(p, "|%zu:%s%zu:%s", strlen(style), style, strlen(language), language);
     return key;
 }
 
@@ -255,6 +260,22 @@ static void put(char *buf, size_t size, const char *fmt, const char *a, const ch
         snprintf(buf + used, size - used, fmt, a, b);
 }
 
+/* A family name or style for a message: control characters as '?',
+ * at most 60 bytes, never cut inside a UTF-8 sequence. */
+static void printable(const char *name, char *out, size_t size)
+{
+    size_t n = 0, limit = size - 4 < 60 ? size - 4 : 60;
+    for (; name[n] && n < limit; n++)
+        out[n] = (unsigned char)name[n] < 0x20 || name[n] == 0x7f ? '?' : name[n];
+    if (name[n]) {
+        while (n > 0 && ((unsigned char)out[n] & 0xc0) == 0x80 && ((unsigned char)name[n] & 0xc0) == 0x80)
+            n--; /* back to the start of the sequence cut */
+        memcpy(out + n, "...", 3);
+        n += 3;
+    }
+    out[n] = 0;
+}
+
 static void resolve(Fonts *f, Request *r, const char *const *family, size_t n, const char *style,
                     const char *language)
 {
@@ -265,43 +286,53 @@ static void resolve(Fonts *f, Request *r, const char *const *family, size_t n, c
     w.bold = strcmp(style, "BOLD") == 0 || strcmp(style, "BOLDITALIC") == 0;
     w.italic = strcmp(style, "ITALIC") == 0 || strcmp(style, "BOLDITALIC") == 0;
     bool bad_style = style[0] && !w.bold && !w.italic && strcmp(style, "PLAIN") != 0;
-    FcPattern *m = NULL;
-    const char *chosen = NULL; /* the supported name found */
-    int generic = -1;
-    char unknown[400] = "";
-    int unknown_count = 0;
-    for (size_t k = 0; k < n && !chosen && generic < 0; k++) {
+    const char *chosen = NULL; /* the supported name used */
+    char unknown[400] = "", name[72];
+    int unknown_count = 0, tried = 0;
+    r->font = NULL;
+    /* the first FONTS_MAX_NAMES names are tried: each costs a match */
+    for (size_t k = 0; k < n && !r->font && tried < FONTS_MAX_NAMES; k++) {
         if (!family[k][0])
             continue;
-        if ((generic = generic_family(family[k])) >= 0)
-            break;
-        if ((m = named_match(f, family[k], &w)))
+        tried++;
+        int generic = generic_family(family[k]);
+        FcPattern *m = generic >= 0 ? best_match(f, family_pattern(generic_families[generic].font,
+                                                                   generic_families[generic].generic), &w)
+                                    : named_match(f, family[k], &w);
+        if (m) {
+            r->font = open_font(f, m); /* one that will not open: the next */
+            FcPatternDestroy(m);
+        }
+        if (r->font) {
             chosen = family[k];
-        else
-            put(unknown, sizeof unknown, unknown_count++ ? ", \"%s\"%s" : "\"%s\"%s", family[k], "");
+        } else if (generic < 0) {
+            printable(family[k], name, sizeof name);
+            put(unknown, sizeof unknown, unknown_count++ ? ", \"%s\"%s" : "\"%s\"%s", name, "");
+        }
     }
-    if (!m) {
-        if (generic < 0)
-            generic = 0; /* none supported: SERIF */
-        chosen = generic_families[generic].name;
-        m = best_match(f, family_pattern(generic_families[generic].font, generic_families[generic].generic), &w);
+    if (!r->font) { /* none supported: SERIF */
+        chosen = generic_families[0].name;
+        FcPattern *m = best_match(f, family_pattern(generic_families[0].font, generic_families[0].generic), &w);
+        r->font = m ? open_font(f, m) : NULL;
+        if (m)
+            FcPatternDestroy(m);
     }
-    r->font = m ? open_font(f, m) : NULL;
-    if (m)
-        FcPatternDestroy(m);
-    char msg[1024] = "";
-    if (bad_style)
+    char msg[1024] = "", used[72];
+    printable(chosen, used, sizeof used);
+    if (bad_style) {
+        printable(style, name, sizeof name);
         put(msg, sizeof msg, "FontStyle style \"%s\" is not PLAIN, BOLD, ITALIC or BOLDITALIC; PLAIN is used%s",
-            style, "");
+            name, "");
+    }
     if (unknown_count)
         put(msg, sizeof msg, msg[0] ? "; font family %s" : "FontStyle: font family %s", unknown, "");
     if (unknown_count)
         put(msg, sizeof msg, unknown_count > 1 ? " are not installed; %s is used%s" : " is not installed; %s is used%s",
-            chosen, "");
+            used, "");
     if (!r->font)
         put(msg, sizeof msg, msg[0] ? "; no outline font could be opened for %s; the Text is not drawn%s"
                                     : "FontStyle: no outline font could be opened for %s; the Text is not drawn%s",
-            chosen, "");
+            used, "");
     r->warning = msg[0] ? str_dup(msg) : NULL;
 }
 
@@ -309,9 +340,17 @@ Font *fonts_find(Fonts *f, const char *const *family, size_t family_count, const
                  const char *language, DiagList *diags, const char *file, const Node *statement)
 {
     if (!start(f)) {
-        if (diags)
+        if (diags && !f->told_broken)
             scene_diag(diags, DIAG_WARNING, file, statement, "Text: fontconfig or FreeType did not start; not drawn");
+        f->told_broken = f->told_broken || diags;
         return NULL;
+    }
+    /* past FONTS_MAX_REQUESTS distinct ones, each is the default's */
+    static const char *const serif[] = { "SERIF" };
+    if (f->nrequests >= FONTS_MAX_REQUESTS) {
+        family = serif;
+        family_count = 1;
+        style = language = "";
     }
     char *key = request_key(family, family_count, style, language);
     if (!key)
@@ -343,12 +382,31 @@ const char *font_family(const Font *font) { return font->family; }
 
 bool fonts_first_warning(Fonts *f, const Node *n)
 {
+    /* a set of node keys, open addressing (0 marks a free slot: scene
+     * serials start at 1); its order reaches nothing */
     uint64_t key = node_key(n);
-    for (size_t k = 0; k < f->nwarned; k++)
-        if (f->warned[k] == key)
+    if (2 * (f->nwarned + 1) > f->warned_cap) {
+        size_t cap = f->warned_cap ? 2 * f->warned_cap : 64;
+        uint64_t *table = calloc(cap, sizeof *table);
+        if (!table)
+            return true; /* told again later, at worst */
+        for (size_t k = 0; k < f->warned_cap; k++)
+            if (f->warned[k]) {
+                size_t j = (size_t)(f->warned[k] * 0x9e3779b97f4a7c15u >> 20) & (cap - 1);
+                while (table[j])
+                    j = (j + 1) & (cap - 1);
+                table[j] = f->warned[k];
+            }
+        free(f->warned);
+        f->warned = table;
+        f->warned_cap = cap;
+    }
+    size_t j = (size_t)(key * 0x9e3779b97f4a7c15u >> 20) & (f->warned_cap - 1);
+    for (; f->warned[j]; j = (j + 1) & (f->warned_cap - 1))
+        if (f->warned[j] == key)
             return false;
-    if (GROW(f->warned, f->warned_cap, f->nwarned + 1, 8))
-        f->warned[f->nwarned++] = key;
+    f->warned[j] = key;
+    f->nwarned++;
     return true;
 }
 
@@ -389,11 +447,6 @@ static Glyph *make_glyph(Font *font, FT_UInt index)
     const FT_Glyph_Metrics *mt = &slot->metrics;
     g->advance = (float)(((double)mt->horiAdvance + bold) / em);
     g->vadvance = (float)(((double)mt->vertAdvance + bold) / em);
-    /* the ink's top left is at (vertBearingX, -vertBearingY) from the
-     * vertical origin and at (horiBearingX, horiBearingY) from the
-     * horizontal one */
-    g->vorigin[0] = (float)((double)(mt->vertBearingX - mt->horiBearingX) / em);
-    g->vorigin[1] = (float)((double)(-mt->vertBearingY - mt->horiBearingY) / em);
     for (uint32_t k = 0; k < g->point_count; k++) {
         float x = g->points[2 * k], y = g->points[2 * k + 1];
         if (k == 0 || x < g->ink[0])
@@ -405,6 +458,13 @@ static Glyph *make_glyph(Font *font, FT_UInt index)
         if (k == 0 || y > g->ink[3])
             g->ink[3] = y;
     }
+    /* the ink's top left is at (vertBearingX, -vertBearingY) from the
+     * vertical origin, and (the ink drawn, which synthetic bold grows)
+     * at (ink[0], ink[3]) from the horizontal one */
+    double ink_left = g->point_count ? g->ink[0] : (double)mt->horiBearingX / em;
+    double ink_top = g->point_count ? g->ink[3] : (double)mt->horiBearingY / em;
+    g->vorigin[0] = (float)((double)mt->vertBearingX / em - ink_left);
+    g->vorigin[1] = (float)(-(double)mt->vertBearingY / em - ink_top);
     return g;
 }
 

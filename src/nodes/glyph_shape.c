@@ -22,7 +22,8 @@ typedef struct {
     uint32_t *corners;      /* vertex numbers, 3 per triangle */
     size_t ncorners, corners_cap;
     bool in_contour;
-    double first[2], last[2]; /* the contour's first and latest points */
+    size_t contour_first;   /* the current contour's first point */
+    double last[2];         /* its latest point */
     bool failed;
 } Shaper;
 
@@ -47,45 +48,47 @@ static void contour_point(Shaper *s, double x, double y)
 {
     if (s->failed || (x == s->last[0] && y == s->last[1]))
         return;
-    if (!add_point(s, x, y))
-        return;
-    GLdouble at[3] = { x, y, 0 };
-    gluTessVertex(s->tess, at, point_data(s->npoints - 1));
-    s->last[0] = x;
-    s->last[1] = y;
+    if (add_point(s, x, y)) {
+        s->last[0] = x;
+        s->last[1] = y;
+    }
 }
 
+/* The contour goes to the tessellator whole, its closing point (FreeType
+ * ends each contour back at its start) dropped: a point equal to the
+ * start in its middle is a corner like any other. */
 static void end_contour(Shaper *s)
 {
-    if (s->in_contour)
-        gluTessEndContour(s->tess);
+    if (!s->in_contour)
+        return;
     s->in_contour = false;
+    size_t first = s->contour_first;
+    if (s->npoints - first > 1 && s->points[2 * first] == s->last[0] && s->points[2 * first + 1] == s->last[1])
+        s->npoints--;
+    if (s->failed || s->npoints - first < 3)
+        return; /* a point or a line encloses nothing */
+    gluTessBeginContour(s->tess);
+    for (size_t k = first; k < s->npoints; k++) {
+        GLdouble at[3] = { s->points[2 * k], s->points[2 * k + 1], 0 };
+        gluTessVertex(s->tess, at, point_data(k));
+    }
+    gluTessEndContour(s->tess);
 }
 
 static int move_to(const FT_Vector *to, void *user)
 {
     Shaper *s = user;
     end_contour(s);
-    gluTessBeginContour(s->tess);
     s->in_contour = true;
-    s->first[0] = (double)to->x;
-    s->first[1] = (double)to->y;
+    s->contour_first = s->npoints;
     s->last[0] = NAN; /* nothing equals it: the first point goes in */
-    contour_point(s, s->first[0], s->first[1]);
+    contour_point(s, (double)to->x, (double)to->y);
     return 0;
 }
 
 static int line_to(const FT_Vector *to, void *user)
 {
-    Shaper *s = user;
-    double x = (double)to->x, y = (double)to->y;
-    /* the closing line back to the start: the contour closes itself */
-    if (x == s->first[0] && y == s->first[1]) {
-        s->last[0] = x;
-        s->last[1] = y;
-    } else {
-        contour_point(s, x, y);
-    }
+    contour_point(user, (double)to->x, (double)to->y);
     return 0;
 }
 
@@ -107,10 +110,7 @@ static int conic_to(const FT_Vector *c, const FT_Vector *to, void *user)
         double t = (double)k / n, u = 1 - t;
         double x = u * u * x0 + 2 * u * t * cx + t * t * x1;
         double y = u * u * y0 + 2 * u * t * cy + t * t * y1;
-        if (k == n)
-            line_to(to, user);
-        else
-            contour_point(s, x, y);
+        contour_point(s, k == n ? (double)to->x : x, k == n ? (double)to->y : y);
     }
     return 0;
 }
@@ -127,10 +127,7 @@ static int cubic_to(const FT_Vector *c1, const FT_Vector *c2, const FT_Vector *t
         double t = (double)k / n, u = 1 - t;
         double x = u * u * u * x0 + 3 * u * u * t * ax + 3 * u * t * t * bx + t * t * t * x1;
         double y = u * u * u * y0 + 3 * u * u * t * ay + 3 * u * t * t * by + t * t * t * y1;
-        if (k == n)
-            line_to(to, user);
-        else
-            contour_point(s, x, y);
+        contour_point(s, k == n ? (double)to->x : x, k == n ? (double)to->y : y);
     }
     return 0;
 }

@@ -18,10 +18,11 @@
  *   baseline), one unit per size, S along +X and T along +Y.
  * - C0 control characters take no room and draw nothing; bytes that are
  *   not UTF-8 draw the missing glyph (U+FFFD).
- * - Bounds: at most TEXT_MAX_GLYPHS characters are drawn; size, spacing,
- *   length and maxExtent are taken as at most TEXT_MAX_MEASURE, and a
- *   value out of its range (6.20: size > 0, spacing >= 0) as its
- *   default. */
+ * - Bounds: at most TEXT_MAX_GLYPHS characters and lines, and glyphs of
+ *   at most TEXT_MAX_POINTS vertices in all, are drawn (glyphs differ a
+ *   hundredfold in size); size, spacing, length and maxExtent are taken as
+ *   at most TEXT_MAX_MEASURE, and a value out of its range (6.20: size
+ *   > 0, spacing >= 0) as its default. */
 #include "mesh.h"
 
 #include "catalog.h"
@@ -35,7 +36,14 @@
 #include <string.h>
 
 #define TEXT_MAX_GLYPHS 100000
+#define TEXT_MAX_POINTS 2000000
 #define TEXT_MAX_MEASURE 1e6
+
+/* What one Text may still draw. */
+typedef struct {
+    size_t glyphs, points;
+    bool cut;               /* something drawable was left out */
+} Budget;
 
 typedef enum { JUSTIFY_FIRST, JUSTIFY_BEGIN, JUSTIFY_MIDDLE, JUSTIFY_END } Justify;
 
@@ -129,20 +137,27 @@ static void read_style(const Node *text, const MeshEnv *env, Style *st)
 /* Puts one string's glyphs in a line (6.20.3): along +X or -X
  * (horizontal), -Y or +Y (vertical), each by its natural advance. */
 static bool place_line(Font *font, const Style *st, const char *s, Placed **placed, size_t *nplaced,
-                       size_t *cap, size_t *budget, Line *line)
+                       size_t *cap, Budget *budget, Line *line)
 {
     line->first = *nplaced;
     double pen = 0;
     size_t n = strlen(s);
-    for (size_t pos = 0; pos < n && *budget > 0;) {
+    for (size_t pos = 0; pos < n && !budget->cut;) {
         uint32_t cp;
         utf8_next(s, n, &pos, &cp);
         if (cp < 0x20 || cp == 0x7f)
             continue;
         const Glyph *g = font_glyph(font, cp);
-        if (!g || !GROW(*placed, *cap, *nplaced + 1, 64))
+        if (!g)
             return false;
-        (*budget)--;
+        if (budget->glyphs == 0 || g->point_count > budget->points) {
+            budget->cut = true;
+            break;
+        }
+        if (!GROW(*placed, *cap, *nplaced + 1, 64))
+            return false;
+        budget->glyphs--;
+        budget->points -= g->point_count;
         Placed *p = &(*placed)[(*nplaced)++];
         p->glyph = g;
         if (st->horizontal) {
@@ -201,9 +216,9 @@ static double major_shift(Justify j, bool forward, double lo, double hi)
     }
 }
 
-/* Tables 6.4 and 6.5: where the block of lines goes. step: the sign of
- * the lines' advance across. */
-static double minor_shift(const Style *st, const Line *lines, size_t n, double step)
+/* Tables 6.4 and 6.5: where the block of lines goes. up: the lines
+ * advance toward +Y (horizontal) or +X (vertical) across. */
+static double minor_shift(const Style *st, const Line *lines, size_t n, bool up)
 {
     double size = st->size;
     if (n == 0)
@@ -216,11 +231,11 @@ static double minor_shift(const Style *st, const Line *lines, size_t n, double s
                            text FIRST is BEGIN */
         if (st->horizontal)
             return 0;
-        return step < 0 ? -HI(first) : -LO(first);
+        return up ? -LO(first) : -HI(first);
     case JUSTIFY_BEGIN:
-        return step < 0 ? -HI(first) : -LO(first);
+        return up ? -LO(first) : -HI(first);
     case JUSTIFY_END:
-        return step < 0 ? -LO(last) : -HI(last);
+        return up ? -HI(last) : -LO(last);
     case JUSTIFY_MIDDLE: {
         double lo = INFINITY, hi = -INFINITY;
         bool any = false;
@@ -254,17 +269,28 @@ bool mesh_build_text(const Node *n, const MeshEnv *env, Mesh *out)
     if (!font)
         return true; /* warned of by fonts_find */
     const char *const *s = strings->data;
-    Line *lines = calloc(strings->count, sizeof *lines);
+    size_t max_lines = strings->count < TEXT_MAX_GLYPHS ? strings->count : TEXT_MAX_GLYPHS;
+    Line *lines = calloc(max_lines, sizeof *lines);
     Placed *placed = NULL;
-    size_t nplaced = 0, placed_cap = 0, budget = TEXT_MAX_GLYPHS;
+    size_t nplaced = 0, placed_cap = 0, nlines = 0;
+    Budget budget = { TEXT_MAX_GLYPHS, TEXT_MAX_POINTS, false };
     bool ok = lines != NULL;
-    for (size_t k = 0; ok && k < strings->count; k++)
-        ok = place_line(font, &st, s[k], &placed, &nplaced, &placed_cap, &budget, &lines[k]);
-    if (ok && budget == 0 && env->diags)
+    /* a line costs as a character does: many empty strings are bounded */
+    for (; ok && nlines < strings->count && !budget.cut; nlines++) {
+        if (budget.glyphs == 0 || nlines == max_lines) {
+            budget.cut = true;
+            break;
+        }
+        budget.glyphs--;
+        ok = place_line(font, &st, s[nlines], &placed, &nplaced, &placed_cap, &budget, &lines[nlines]);
+    }
+    if (ok && budget.cut && env->diags && fonts_first_warning(env->fonts, n))
         scene_diag(env->diags, DIAG_WARNING, env->file, env->statement,
-                   "Text: more than %d characters; only the first %d are drawn", TEXT_MAX_GLYPHS, TEXT_MAX_GLYPHS);
+                   "Text: more than %d characters and lines, or glyphs of more than %d vertices; the rest is not drawn",
+                   TEXT_MAX_GLYPHS, TEXT_MAX_POINTS);
     double size = st.size;
-    size_t nlines = ok ? strings->count : 0;
+    if (!ok)
+        nlines = 0;
     /* 6.47.1: each line stretched or compressed to its length, then all
      * compressed together when the longest passes maxExtent */
     size_t nlength;
@@ -278,7 +304,8 @@ bool mesh_build_text(const Node *n, const MeshEnv *env, Mesh *out)
     }
     double max_extent = measure(n->values[F_Text_maxExtent].u.f, 0, false);
     bool forward = st.horizontal ? st.left_to_right : !st.top_to_bottom;
-    double step = (st.horizontal ? (st.top_to_bottom ? -1 : 1) : (st.left_to_right ? 1 : -1)) * size * st.spacing;
+    bool up = st.horizontal ? !st.top_to_bottom : st.left_to_right;
+    double step = (up ? 1 : -1) * size * st.spacing;
     for (size_t k = 0; k < nlines; k++) {
         Line *l = &lines[k];
         if (max_extent > 0 && longest > max_extent)
@@ -287,7 +314,7 @@ bool mesh_build_text(const Node *n, const MeshEnv *env, Mesh *out)
         l->shift = major_shift(st.major, forward, l->lo * f, l->hi * f);
         l->offset = (double)k * step;
     }
-    double across = minor_shift(&st, lines, nlines, step);
+    double across = minor_shift(&st, lines, nlines, up);
     /* 6.47.3: the texture's origin is the first string's */
     double origin_major = nlines ? lines[0].shift : 0, origin_minor = across;
     double ox = st.horizontal ? origin_major : origin_minor, oy = st.horizontal ? origin_minor : origin_major;

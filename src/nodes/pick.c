@@ -1,6 +1,7 @@
 /* Picking and collision queries. See pick.h. */
 #include "pick.h"
 
+#include "catalog.h"
 #include "fonts.h"
 
 #include <math.h>
@@ -170,7 +171,8 @@ bool pick_prepare(PickScene *ps, PickCache *c, const Frame *f, const PickScene *
     for (size_t k = 0; k < f->nproxies; k++) {
         const ProxyItem *p = &f->proxies[k];
         const PickItem *was = last && last->drawn + k < last->count ? &last->items[last->drawn + k] : NULL;
-        add_item(ps, c, was, p->geometry, &p->model, p->collision, true);
+        /* 6.47.3: Text takes no part in collision, as a proxy either */
+        add_item(ps, c, was, p->geometry, &p->model, p->collision, p->geometry->type->standard != STANDARD_Text);
     }
     return true;
 }
