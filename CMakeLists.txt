@@ -127,12 +127,13 @@ add_library(vrml_nodes STATIC
   src/nodes/mesh_primitives.c
   src/nodes/mesh_text.c
   src/nodes/mesh_weld.c
-  src/nodes/movie_texture.c
+  src/nodes/media_nodes.c
   src/nodes/node_traits.c
   src/nodes/pick.c
   src/nodes/pointer_sensors.c
   src/nodes/unimplemented.c
   src/nodes/scene_walk.c
+  src/nodes/sound_mix.c
   src/nodes/time_dependent.c
   src/nodes/time_sensor.c
   src/nodes/triangulate.c
@@ -158,6 +159,13 @@ add_library(vrml_movie_ffmpeg SHARED src/media/movie_ffmpeg.c)
 set_target_properties(vrml_movie_ffmpeg PROPERTIES C_VISIBILITY_PRESET hidden)
 target_link_libraries(vrml_movie_ffmpeg PRIVATE PkgConfig::FFMPEG)
 add_dependencies(vrml_nodes vrml_movie_ffmpeg)
+
+# The sound file reader (AudioClip) through libsndfile, opened likewise.
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+add_library(vrml_sound_sndfile SHARED src/media/sound_sndfile.c)
+set_target_properties(vrml_sound_sndfile PROPERTIES C_VISIBILITY_PRESET hidden)
+target_link_libraries(vrml_sound_sndfile PRIVATE PkgConfig::SNDFILE)
+add_dependencies(vrml_nodes vrml_sound_sndfile)
 
 # The lighting model's CPU reference: pure math, no GL.
 add_library(vrml_render_math STATIC src/render/lighting.c)
@@ -249,12 +257,14 @@ pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 add_library(vrml_window STATIC src/render/context_glfw.c)
 target_link_libraries(vrml_window PUBLIC vrml_glad PkgConfig::GLFW)
 
-add_executable(vrml-snap src/app/snap_main.c src/app/options.c src/app/snap_cmd.c)
+add_executable(vrml-snap src/app/snap_main.c src/app/options.c src/app/snap_cmd.c src/app/soundtrack.c)
 target_link_libraries(vrml-snap PRIVATE vrml_headless)
 
 # `vrml play` runs vrml-play beside it, as snap runs vrml-snap.
-add_executable(vrml-play src/app/play_main.c src/app/options.c src/app/play_cmd.c)
-target_link_libraries(vrml-play PRIVATE vrml_snapshot vrml_window)
+# Its sound goes through OpenAL (opened at the first Sound node).
+pkg_check_modules(OPENAL REQUIRED IMPORTED_TARGET openal)
+add_executable(vrml-play src/app/play_main.c src/app/options.c src/app/play_cmd.c src/app/play_sound.c)
+target_link_libraries(vrml-play PRIVATE vrml_snapshot vrml_window PkgConfig::OPENAL)
 
 include(CTest)
 if(BUILD_TESTING)

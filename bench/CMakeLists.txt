@@ -28,3 +28,6 @@ target_link_libraries(bench_moving PRIVATE vrml_headless)
 
 add_executable(bench_text bench_text.c)
 target_link_libraries(bench_text PRIVATE vrml_headless)
+
+add_executable(bench_media bench_media.c)
+target_link_libraries(bench_media PRIVATE vrml_nodes)

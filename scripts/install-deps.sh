@@ -15,6 +15,8 @@ packages=(
   libglu1-mesa-dev                # Text: GLU's tessellator (linked from its archive)
   libavformat-dev libavcodec-dev libswscale-dev  # MovieTexture (a plugin: FFmpeg)
   ffmpeg                          # tests: movies made to measure
+  libsndfile1-dev                 # AudioClip (a plugin: libsndfile)
+  libopenal-dev                   # the player's sound
   xvfb xdotool                    # window tests (a display; the player driven by input)
 )
 sudo=

@@ -99,6 +99,9 @@ add_test(NAME snap_fields COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_fields
 add_test(NAME background_panorama COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/panorama.py $<TARGET_FILE:vrml-snap>)
 # Text placement measured on images (issue 12, 6.47, 6.20.3)
 add_test(NAME text_placement COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/text_placement.py $<TARGET_FILE:vrml-snap>)
+# AudioClip and Sound: the soundtrack of snap --audio on a tone (issue 12, 6.4, 6.42)
+add_test(NAME soundtrack COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/soundtrack.py $<TARGET_FILE:vrml>
+         $<TARGET_FILE:vrml-snap>)
 # MovieTexture frames by time on an MPEG-1 file made by ffmpeg (issue 12, 6.28)
 add_test(NAME movie_texture COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/movie_texture.py $<TARGET_FILE:vrml>
          $<TARGET_FILE:vrml-snap>)
@@ -107,7 +110,7 @@ add_test(NAME snap_determinism_script COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render
          $<TARGET_FILE:vrml-snap> ${PROJECT_SOURCE_DIR}/worlds/script_orbit.wrl)
 set_tests_properties(test_render test_render_nodes test_animated test_geometry_events test_transparency
   test_render_warnings test_corpus_snap
-  snap_determinism snap_determinism_script snap_out_folders snap_fields background_panorama text_placement movie_texture PROPERTIES
+  snap_determinism snap_determinism_script snap_out_folders snap_fields background_panorama text_placement movie_texture soundtrack PROPERTIES
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/render/lsan.supp")
 
 # Worlds over http from a server the test starts (issue 11): Inlines,
@@ -118,6 +121,11 @@ set_tests_properties(net_check PROPERTIES
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/render/lsan.supp")
 
 add_test(NAME corpus_inlines COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus_inlines.sh $<TARGET_FILE:vrml> ${CORPUS})
+# Corpus worlds with Text, Sound, AudioClip or MovieTexture snapped with
+# their soundtrack (issue 12)
+add_test(NAME corpus_media COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus_media.sh $<TARGET_FILE:vrml> ${CORPUS})
+set_tests_properties(corpus_media PROPERTIES
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/render/lsan.supp")
 
 # The player (vrml-play) in a window under Xvfb: its --timeline snapshots
 # against snap's, byte for byte; a session driven by xdotool, recorded and
@@ -132,7 +140,8 @@ add_test(NAME play_record COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/play_record
 add_test(NAME play_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/play_errors.sh
          $<TARGET_FILE:vrml> $<TARGET_FILE:vrml-play> ${PROJECT_SOURCE_DIR}/worlds/animated_lights.wrl)
 add_test(NAME play_inlines COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/net/play_inlines.sh $<TARGET_FILE:vrml-play>)
-set_tests_properties(play_timeline play_record play_errors play_inlines PROPERTIES
+add_test(NAME play_sound COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/play_sound.sh $<TARGET_FILE:vrml-play>)
+set_tests_properties(play_timeline play_record play_errors play_inlines play_sound PROPERTIES
   LABELS window RESOURCE_LOCK xvfb SKIP_RETURN_CODE 77
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/render/lsan.supp")
 

@@ -12,6 +12,7 @@
 
 #include "commands.h"
 #include "options.h"
+#include "play_sound.h"
 
 #include "../core/alloc.h"
 #include "../core/parser.h"
@@ -85,6 +86,7 @@ typedef struct {
     UrlLoader *loader;
     Unimplemented *missing;
     Window *win;
+    PlaySound *sound;        /* real time only; NULL in a replay */
     Headless h;
     bool drawing;
     DiagList runtime;
@@ -345,6 +347,8 @@ static bool draw(Player *p, int width, int height)
         return false;
     }
     bool ok = headless_draw(&p->h, &f, width, height, &p->runtime);
+    if (p->sound)
+        play_sound_frame(p->sound, &f, p->now, &p->runtime);
     frame_free(&f);
     return ok;
 }
@@ -755,6 +759,7 @@ int cmd_play(const Registry *reg, int argc, char **argv)
             qsort(snaps.at, snaps.count, sizeof *snaps.at, compare_doubles);
         rc = run_timeline(&p, &sim, &tl, &snaps, step, out_dir, width, height);
     } else {
+        p.sound = play_sound_new();
         rc = run_real_time(&p, &real);
     }
     if (rc == 0)
@@ -764,6 +769,7 @@ cleanup:
         fprintf(stderr, "vrml play: error writing '%s'\n", record_path);
         rc = 1;
     }
+    play_sound_free(p.sound);
     if (p.drawing)
         headless_free(&p.h);
     free(p.pixels.rgba);

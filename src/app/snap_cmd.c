@@ -2,15 +2,18 @@
  *            [--size WxH] [--viewpoint NAME] [--fields A.x,B.y|changed] [--aa]
  *            [--script-timeout S] [--script-memory MB] --out DIR
  *            [--max-fetch BYTES] [--net-timeout S] [--no-cache] [--offline]
+ *            [--audio FILE.wav]
  * Headless (OSMesa) renders on the simulated clock: at each snapshot time
  * the world runs to that time, then the frame is drawn from the current
  * field values and written as DIR/NNNN.png plus a line of
- * DIR/snapshots.jsonl. */
+ * DIR/snapshots.jsonl. With --audio the world also runs every
+ * SOUNDTRACK_TICK, and the soundtrack of the run is written (soundtrack.h). */
 #define _POSIX_C_SOURCE 200809L /* strtok_r, isatty, fileno */
 
 #include "commands.h"
 #include "../core/alloc.h"
 #include "options.h"
+#include "soundtrack.h"
 
 #include "../core/parser.h"
 #include "../events/bindable.h"
@@ -60,14 +63,14 @@ static int usage(void)
 {
     fputs("usage: vrml snap WORLD --out DIR [--at T,T...] [--every S --until U] [--timeline FILE]\n"
           "                 [--size WxH] [--viewpoint NAME] [--fields A.x,B.y|changed] [--aa]\n"
-          "                 [--script-timeout SECONDS] [--script-memory MB]\n"
+          "                 [--script-timeout SECONDS] [--script-memory MB] [--audio FILE.wav]\n"
           "                 " NET_OPTIONS_USAGE "\n", stderr);
     return 2;
 }
 
 int cmd_snap(const Registry *reg, int argc, char **argv)
 {
-    const char *path = NULL, *out_dir = NULL, *timeline_path = NULL, *viewpoint = NULL;
+    const char *path = NULL, *out_dir = NULL, *timeline_path = NULL, *viewpoint = NULL, *audio_path = NULL;
     char *fields_arg = NULL;
     double every = 0.0, until = NAN;
     int width = 640, height = 480, ss = 1;
@@ -90,7 +93,7 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
             continue;
         bool takes = strcmp(a, "--at") == 0 || strcmp(a, "--every") == 0 || strcmp(a, "--until") == 0 ||
                      strcmp(a, "--timeline") == 0 || strcmp(a, "--size") == 0 || strcmp(a, "--out") == 0 ||
-                     strcmp(a, "--viewpoint") == 0 || strcmp(a, "--fields") == 0;
+                     strcmp(a, "--viewpoint") == 0 || strcmp(a, "--fields") == 0 || strcmp(a, "--audio") == 0;
         if (takes && k + 1 >= argc) {
             fprintf(stderr, "vrml snap: %s needs a value\n", a);
             goto done;
@@ -123,6 +126,8 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
             viewpoint = argv[++k];
         } else if (strcmp(a, "--fields") == 0) {
             fields_arg = argv[++k];
+        } else if (strcmp(a, "--audio") == 0) {
+            audio_path = argv[++k];
         } else if (strcmp(a, "--aa") == 0) {
             ss = 2;
         } else if (a[0] == '-' && a[1]) {
@@ -182,6 +187,7 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
     bool drawing = false;
     FILE *jsonl = NULL;
     unsigned char *rgb = NULL;
+    Soundtrack track = { 0 };
     double *ticks = NULL;
     SnapshotLog log;
     snapshot_log_init(&log, NULL);
@@ -259,15 +265,31 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
     /* every time the world must run at: the snapshots and the timeline */
     /* the world always starts at time 0 (DESIGN 8), so a snapshot does
      * not depend on which other times were asked for */
-    size_t nticks = snaps.nat + tl.count + 1;
+    double first_tick = snaps.at[0] < 0.0 ? snaps.at[0] : 0.0, last_snap = snaps.at[snaps.nat - 1];
+    size_t audio_ticks = 0;
+    if (audio_path) {
+        double span = (last_snap - first_tick) / SOUNDTRACK_TICK;
+        if (!(span < 1e7)) {
+            fprintf(stderr, "vrml snap: --audio: at most %g s of soundtrack\n", 1e7 * SOUNDTRACK_TICK);
+            goto cleanup;
+        }
+        audio_ticks = (size_t)ceil(span);
+    }
+    size_t nticks = snaps.nat + tl.count + 1 + audio_ticks;
     ticks = malloc(nticks * sizeof *ticks);
     if (!ticks)
         goto cleanup;
     memcpy(ticks, snaps.at, snaps.nat * sizeof *ticks);
     for (size_t k = 0; k < tl.count; k++)
         ticks[snaps.nat + k] = tl.items[k].t;
-    ticks[nticks - 1] = snaps.at[0] < 0.0 ? snaps.at[0] : 0.0;
+    for (size_t k = 0; k < audio_ticks; k++) /* multiples: no drift */
+        ticks[snaps.nat + tl.count + k] = first_tick + (double)k * SOUNDTRACK_TICK;
+    ticks[nticks - 1] = first_tick;
     qsort(ticks, nticks, sizeof *ticks, compare_doubles);
+    if (audio_path && !soundtrack_open(&track, audio_path, first_tick)) {
+        fprintf(stderr, "vrml snap: cannot write '%s': %s\n", audio_path, strerror(errno));
+        goto cleanup;
+    }
     SnapshotSink sink = { out_dir, &log };
     bool progress = isatty(fileno(stderr)) && snaps.nat > 1;
     size_t next = 0;
@@ -276,6 +298,16 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
             continue;
         sim_clock_set(&clock, ticks[k]);
         world_tick(w);
+        if (audio_path && ticks[k] <= last_snap) {
+            /* the sound up to this tick, heard as the world is now */
+            Frame f;
+            if (!interaction_frame(w, &f)) {
+                fprintf(stderr, "vrml snap: out of memory\n");
+                goto cleanup;
+            }
+            soundtrack_add(&track, &f, ticks[k]);
+            frame_free(&f);
+        }
         while (next < snaps.nat && snaps.at[next] == ticks[k]) {
             if (!snapshot_take(&h, ctx, &sink, (int)next, ticks[k], w, scene, width, height, ss, rgb, &runtime))
                 goto cleanup;
@@ -291,7 +323,13 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
         fputc('\n', stderr);
     world_end(w); /* Scripts' shutdown(), at the last tick's time */
     rc = 0;
+    if (audio_path && !soundtrack_close(&track)) {
+        fprintf(stderr, "vrml snap: error writing '%s'\n", audio_path);
+        rc = 1;
+    }
 cleanup:
+    if (track.out)
+        soundtrack_close(&track);
     if (jsonl && fclose(jsonl) != 0 && rc == 0) {
         fprintf(stderr, "vrml snap: error writing snapshots.jsonl\n");
         rc = 1;

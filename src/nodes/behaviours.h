@@ -21,7 +21,8 @@ extern const NodeBehaviour viewpoint_behaviour;
 extern const NodeBehaviour geometry_events_behaviour;  /* geometry_events.c */
 extern const NodeBehaviour pointer_sensor_behaviour;   /* pointer_sensors.c */
 extern const NodeBehaviour inline_behaviour;           /* inline.c */
-extern const NodeBehaviour movie_texture_behaviour;    /* movie_texture.c */
+extern const NodeBehaviour movie_texture_behaviour;    /* media_nodes.c */
+extern const NodeBehaviour audio_clip_behaviour;
 extern const NodeBehaviour script_behaviour;           /* src/script/script_node.c */
 
 #endif

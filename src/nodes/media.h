@@ -13,6 +13,7 @@
 #include "../core/loader.h"
 #include "../events/world.h"
 #include "../media/movie_decode.h"
+#include "../media/sound_decode.h"
 
 #include <stdbool.h>
 #include <stddef.h>
@@ -24,10 +25,37 @@ typedef struct {
     Resource resource;       /* its bytes, which the decoder reads */
 } Movie;
 
+/* Samples, decoded whole. */
+typedef struct {
+    float *samples;          /* interleaved: frames * channels */
+    size_t frames;
+    int rate, channels;
+    double duration;         /* frames / rate, seconds */
+} SoundClip;
+
+/* One playing of a clip (4.6.9): heard from `from` to `to` (INFINITY
+ * while it plays on), its sound time 0 at `start` (startTime) and
+ * advancing `rate` seconds a second (6.4 pitch, 6.28 speed: negative
+ * plays backwards from the end), looping or not. */
+typedef struct {
+    double from, to, start, rate;
+    bool loop;
+} SoundRun;
+
+#define MEDIA_RUNS 8           /* the latest runs kept for the mixer */
+#define MEDIA_MAX_SOUND_SECONDS 3600 /* of a clip decoded, at its rate */
+
 typedef struct NodeMedia {
     Movie *movie;            /* MovieTexture: NULL when none of its urls
                                 reads as a movie */
     double time;             /* the movie time shown now (6.28), seconds */
+    SoundClip *sound;        /* AudioClip's samples; a MovieTexture's
+                                sound track once a Sound asks for it
+                                (media_sound) */
+    bool sound_tried;
+    SoundRun runs[MEDIA_RUNS];
+    unsigned nruns;          /* runs begun in all: the latest is
+                                runs[(nruns - 1) % MEDIA_RUNS] */
 } NodeMedia;
 
 /* The first of urls (relative to node n's file, 4.5.3) that reads as a
@@ -36,5 +64,17 @@ Movie *movie_load(World *w, const Node *n, const Value *urls, char *why, size_t 
 void movie_free(Movie *m);
 /* The frame shown at movie time t (movie_decode.h); NULL when none. */
 const unsigned char *movie_frame(Movie *m, double t, long *index);
+
+/* The first of urls that reads as a sound (a MIDI file is not played:
+ * there is no synthesizer); NULL with why as movie_load. */
+SoundClip *sound_load(World *w, const Node *n, const Value *urls, char *why, size_t whyn);
+void sound_clip_free(SoundClip *c);
+/* The node's samples: an AudioClip's, or its movie's sound track, decoded
+ * at the first call; NULL when it has none. */
+const SoundClip *media_sound(NodeMedia *m);
+/* For behaviours: a run begins (from, start, rate, loop as SoundRun), or
+ * the one playing stops at `to`. */
+void media_run_begin(NodeMedia *m, double from, double start, double rate, bool loop);
+void media_run_end(NodeMedia *m, double to);
 
 #endif

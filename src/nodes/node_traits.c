@@ -4,16 +4,14 @@
 #include "catalog.h"
 #include "unimplemented.h"
 
-/* The issues that will implement each: media (Text,
- * Background images, MovieTexture, sound). */
-#define NOT_YET "is not implemented yet: "
-#define NOT_SENT "it sends no events"
+/* No standard type misses anything now (issue 12 brought the last:
+ * Text, MovieTexture, AudioClip, Sound); `missing` stays the way to say
+ * what a type cannot do yet (unimplemented.h). */
 #define POINTER_SENSOR { .behaviour = &pointer_sensor_behaviour }
 
 static const NodeTraits traits[STANDARD_COUNT] = {
     [STANDARD_Anchor] = { .behaviour = &grouping_behaviour },
-    [STANDARD_AudioClip] = { .missing = NOT_YET "no sound is loaded or played, and " NOT_SENT,
-                             .missing_in = MISSING_EVENTS | MISSING_SOUND },
+    [STANDARD_AudioClip] = { .behaviour = &audio_clip_behaviour },
     [STANDARD_Background] = { .behaviour = &background_behaviour },
     [STANDARD_Billboard] = { .behaviour = &grouping_behaviour },
     [STANDARD_Box] = { .mesh = mesh_build_box },
@@ -39,7 +37,6 @@ static const NodeTraits traits[STANDARD_COUNT] = {
     [STANDARD_PositionInterpolator] = { .behaviour = &position_interpolator_behaviour },
     [STANDARD_ScalarInterpolator] = { .behaviour = &scalar_interpolator_behaviour },
     [STANDARD_Script] = { .behaviour = &script_behaviour },
-    [STANDARD_Sound] = { .missing = NOT_YET "nothing is heard", .missing_in = MISSING_SOUND },
     [STANDARD_Sphere] = { .mesh = mesh_build_sphere },
     [STANDARD_SphereSensor] = POINTER_SENSOR,
     [STANDARD_Text] = { .mesh = mesh_build_text, .mesh_unique = true },

@@ -359,6 +359,10 @@ static void walk_node(Walk *w, const Node *raw, const Mat4 *parent)
         if (w->viewer_known)
             billboard_matrix(w, n, &m);
         walk_children(w, n, true, node_known(n, WF_children), &m);
+    } else if (is_type(n, STANDARD_Sound)) {
+        /* 6.42: heard only where it is traversed */
+        if (w->viewer_known && !add_sensor(&f->sounds, &f->nsounds, &f->sounds_cap, n, &m))
+            w->ok = false;
     } else if (is_type(n, STANDARD_ProximitySensor) || is_type(n, STANDARD_VisibilitySensor)) {
         if (w->viewer_known && !add_sensor(&f->env, &f->nenv, &f->env_cap, n, &m))
             w->ok = false;
@@ -503,6 +507,7 @@ void frame_free(Frame *frame)
     free(frame->scope_ids);
     free(frame->sensors);
     free(frame->env);
+    free(frame->sounds);
     free(frame->proxies);
     free(frame->collisions);
     memset(frame, 0, sizeof *frame);

@@ -69,6 +69,9 @@ typedef struct {
     SensorItem *env;      /* ProximitySensors and VisibilitySensors on the
                              drawn paths, in scene order */
     size_t nenv, env_cap;
+    SensorItem *sounds;   /* Sound nodes on the drawn paths (6.42: heard
+                             only when traversed), in scene order */
+    size_t nsounds, sounds_cap;
     ProxyItem *proxies;
     size_t nproxies, proxies_cap;
     CollisionItem *collisions;

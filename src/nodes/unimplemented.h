@@ -1,8 +1,9 @@
-/* Warnings for what a world uses that the runtime does not do yet (an
- * Inline's world is not read, a Script does not run, Text is not drawn:
- * the traits table's `missing`, node_traits.h), so that nothing is
- * silently nothing. One warning per type, at the first statement that
- * makes one, naming the type and what is missing. */
+/* Warnings for what a world uses that the runtime does not do yet (the
+ * traits table's `missing`, node_traits.h), so that nothing is silently
+ * nothing. One warning per type, at the first statement that makes one,
+ * naming the type and what is missing. Since issue 12 no standard type
+ * misses anything; what a node cannot play (a MIDI file) its behaviour
+ * warns of. */
 #ifndef VRML_UNIMPLEMENTED_H
 #define VRML_UNIMPLEMENTED_H
 

@@ -1,0 +1,119 @@
+/* The player's sound through OpenAL (play_sound.h). */
+#include "play_sound.h"
+
+#include "../core/alloc.h"
+#include "../nodes/sound_mix.h"
+
+#include <AL/al.h>
+#include <AL/alc.h>
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define BUFFERS 8
+/* A frame longer than this (a pause, a slow load) plays only its end. */
+#define MAX_WINDOW (SOUND_MIX_RATE / 4)
+
+struct PlaySound {
+    bool tried, open;
+    ALCdevice *device;
+    ALCcontext *context;
+    ALuint source, buffers[BUFFERS];
+    ALuint free_buffers[BUFFERS];
+    int nfree;
+    bool started;
+    double origin;          /* the time of sample 0 */
+    uint64_t written;       /* samples mixed so far */
+    double *mix;
+    size_t mix_cap;
+    int16_t *pcm;
+    size_t pcm_cap;
+};
+
+PlaySound *play_sound_new(void) { return calloc(1, sizeof(PlaySound)); }
+
+static bool open_al(PlaySound *ps)
+{
+    ps->device = alcOpenDevice(NULL);
+    ps->context = ps->device ? alcCreateContext(ps->device, NULL) : NULL;
+    if (!ps->context || !alcMakeContextCurrent(ps->context))
+        return false;
+    alGenSources(1, &ps->source);
+    alGenBuffers(BUFFERS, ps->buffers);
+    if (alGetError() != AL_NO_ERROR)
+        return false;
+    /* one stream heard as it is: no distance model, no position */
+    alDistanceModel(AL_NONE);
+    alSourcei(ps->source, AL_SOURCE_RELATIVE, AL_TRUE);
+    memcpy(ps->free_buffers, ps->buffers, sizeof ps->buffers);
+    ps->nfree = BUFFERS;
+    return true;
+}
+
+void play_sound_frame(PlaySound *ps, const Frame *f, double t, DiagList *warnings)
+{
+    if (!ps)
+        return;
+    if (!ps->tried) {
+        if (f->nsounds == 0)
+            return; /* no Sound yet: OpenAL stays closed */
+        ps->tried = true;
+        ps->open = open_al(ps);
+        ps->origin = t;
+        if (!ps->open && warnings)
+            diag_add(warnings, DIAG_WARNING, "vrml play", 0, 0,
+                     "no sound device could be opened through OpenAL: Sound nodes are not heard");
+    }
+    if (!ps->open)
+        return;
+    double k = ceil((t - ps->origin) * SOUND_MIX_RATE - 1e-6);
+    uint64_t end = k > 0 ? (uint64_t)k : 0;
+    if (end <= ps->written)
+        return;
+    if (end - ps->written > MAX_WINDOW)
+        ps->written = end - MAX_WINDOW;
+    size_t n = (size_t)(end - ps->written);
+    /* the buffers OpenAL has played come back */
+    ALint done = 0;
+    alGetSourcei(ps->source, AL_BUFFERS_PROCESSED, &done);
+    while (done-- > 0 && ps->nfree < BUFFERS)
+        alSourceUnqueueBuffers(ps->source, 1, &ps->free_buffers[ps->nfree++]);
+    if (ps->nfree == 0 || !GROW(ps->mix, ps->mix_cap, 2 * n, 4096) || !GROW(ps->pcm, ps->pcm_cap, 2 * n, 4096)) {
+        ps->written = end; /* behind: this frame's sound is dropped */
+        return;
+    }
+    memset(ps->mix, 0, 2 * n * sizeof *ps->mix);
+    sound_mix(f, ps->origin, ps->written, end, ps->mix);
+    for (size_t j = 0; j < 2 * n; j++)
+        ps->pcm[j] = (int16_t)lrint(fmin(fmax(ps->mix[j], -1.0), 1.0) * 32767.0);
+    ps->written = end;
+    ALuint b = ps->free_buffers[--ps->nfree];
+    alBufferData(b, AL_FORMAT_STEREO16, ps->pcm, (ALsizei)(2 * n * sizeof *ps->pcm), SOUND_MIX_RATE);
+    alSourceQueueBuffers(ps->source, 1, &b);
+    ALint state = 0;
+    alGetSourcei(ps->source, AL_SOURCE_STATE, &state);
+    /* started with two frames queued, and again after running dry */
+    if (state != AL_PLAYING && BUFFERS - ps->nfree >= 2)
+        alSourcePlay(ps->source);
+}
+
+void play_sound_free(PlaySound *ps)
+{
+    if (!ps)
+        return;
+    if (ps->open) {
+        alSourceStop(ps->source);
+        alDeleteSources(1, &ps->source);
+        alDeleteBuffers(BUFFERS, ps->buffers);
+    }
+    if (ps->context) {
+        alcMakeContextCurrent(NULL);
+        alcDestroyContext(ps->context);
+    }
+    if (ps->device)
+        alcCloseDevice(ps->device);
+    free(ps->mix);
+    free(ps->pcm);
+    free(ps);
+}

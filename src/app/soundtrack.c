@@ -1,0 +1,106 @@
+/* The soundtrack file (soundtrack.h). */
+#include "soundtrack.h"
+
+#include "../core/alloc.h"
+#include "../nodes/sound_mix.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* WAV stops at 4 GiB: at most this many samples (6.7 hours). */
+#define SOUNDTRACK_MAX_SAMPLES ((uint64_t)(0xffffffffu - 44) / 4)
+
+static void put16(unsigned char *p, unsigned v)
+{
+    p[0] = (unsigned char)v;
+    p[1] = (unsigned char)(v >> 8);
+}
+
+static void put32(unsigned char *p, uint32_t v)
+{
+    put16(p, v & 0xffff);
+    put16(p + 2, v >> 16);
+}
+
+/* RIFF/WAVE, PCM, 2 channels of 16 bits at SOUND_MIX_RATE. */
+static void header(unsigned char h[44], uint64_t samples)
+{
+    uint32_t data = (uint32_t)(samples * 4);
+    memcpy(h, "RIFF", 4);
+    put32(h + 4, 36 + data);
+    memcpy(h + 8, "WAVEfmt ", 8);
+    put32(h + 16, 16);
+    put16(h + 20, 1);
+    put16(h + 22, 2);
+    put32(h + 24, SOUND_MIX_RATE);
+    put32(h + 28, SOUND_MIX_RATE * 4);
+    put16(h + 32, 4);
+    put16(h + 34, 16);
+    memcpy(h + 36, "data", 4);
+    put32(h + 40, data);
+}
+
+bool soundtrack_open(Soundtrack *st, const char *path, double origin)
+{
+    memset(st, 0, sizeof *st);
+    st->origin = origin;
+    st->out = fopen(path, "wb");
+    if (!st->out)
+        return false;
+    unsigned char h[44];
+    header(h, 0);
+    st->failed = fwrite(h, 1, sizeof h, st->out) != sizeof h;
+    return true;
+}
+
+/* The first sample at or after time t. */
+static uint64_t sample_at(const Soundtrack *st, double t)
+{
+    double k = ceil((t - st->origin) * SOUND_MIX_RATE - 1e-6);
+    return k > 0 ? (uint64_t)k : 0;
+}
+
+void soundtrack_add(Soundtrack *st, const Frame *f, double t)
+{
+    uint64_t end = sample_at(st, t);
+    if (end > SOUNDTRACK_MAX_SAMPLES)
+        end = SOUNDTRACK_MAX_SAMPLES;
+    if (st->failed || end <= st->written)
+        return;
+    size_t n = (size_t)(end - st->written);
+    if (!GROW(st->mix, st->mix_cap, 2 * n, 4096)) {
+        st->failed = true;
+        return;
+    }
+    memset(st->mix, 0, 2 * n * sizeof *st->mix);
+    sound_mix(f, st->origin, st->written, end, st->mix);
+    unsigned char buf[4096];
+    size_t used = 0;
+    for (size_t k = 0; k < 2 * n; k++) {
+        double x = fmin(fmax(st->mix[k], -1.0), 1.0);
+        long v = lrint(x * 32767.0);
+        put16(buf + used, (unsigned)(v & 0xffff));
+        used += 2;
+        if (used == sizeof buf || k + 1 == 2 * n) {
+            if (fwrite(buf, 1, used, st->out) != used)
+                st->failed = true;
+            used = 0;
+        }
+    }
+    st->written = end;
+}
+
+bool soundtrack_close(Soundtrack *st)
+{
+    bool ok = st->out && !st->failed;
+    if (st->out) {
+        unsigned char h[44];
+        header(h, st->written);
+        ok = ok && fseek(st->out, 0, SEEK_SET) == 0 && fwrite(h, 1, sizeof h, st->out) == sizeof h;
+        ok = fclose(st->out) == 0 && ok;
+    }
+    free(st->mix);
+    memset(st, 0, sizeof *st);
+    return ok;
+}
