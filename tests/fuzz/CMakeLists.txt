@@ -44,7 +44,12 @@ foreach(target fuzz_parser fuzz_world fuzz_script)
   target_compile_definitions(${target} PRIVATE SCENE_MAX_EXPANDED_NODES=100000 "PARSE_MAX_INPUT=(8LL << 20)")
   target_link_options(${target} PRIVATE ${VRML_FUZZ_FLAGS})
   # the engine itself (Duktape) and the Annex C objects, uninstrumented
-  target_link_libraries(${target} PRIVATE vrml_duktape vrml_objects_js ZLIB::ZLIB m)
+  target_link_libraries(${target} PRIVATE vrml_duktape vrml_objects_js ZLIB::ZLIB m ${CMAKE_DL_LIBS} Threads::Threads)
+  # Text's fonts and tessellator; the media plugins are opened as in the
+  # programs (plugin.h)
+  target_include_directories(${target} PRIVATE ${GLU_INCLUDE_DIR})
+  target_link_libraries(${target} PRIVATE PkgConfig::FREETYPE PkgConfig::FONTCONFIG ${GLU_ARCHIVE})
+  target_compile_definitions(${target} PRIVATE VRML_PLUGIN_DIR="${CMAKE_BINARY_DIR}")
   set(seeds ${VRML_FUZZ_CORPUS})
   if(target STREQUAL fuzz_script)
     set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/script_seeds)
@@ -56,5 +61,6 @@ foreach(target fuzz_parser fuzz_world fuzz_script)
   set_tests_properties(${target}_${VRML_FUZZ_SECONDS}s PROPERTIES
     TIMEOUT ${VRML_FUZZ_TEST_TIMEOUT}
     SKIP_RETURN_CODE 125   # run_fuzz.sh: the corpus folder is missing
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp"
     LABELS fuzz)
 endforeach()
