@@ -338,6 +338,19 @@ static void update_title(Player *p)
     }
 }
 
+/* The frame's sound alone (the window minimised). */
+static bool hear(Player *p)
+{
+    Frame f;
+    if (!interaction_frame(p->w, &f)) {
+        fprintf(stderr, "vrml play: out of memory\n");
+        return false;
+    }
+    play_sound_frame(p->sound, &f, p->now, &p->runtime);
+    frame_free(&f);
+    return true;
+}
+
 /* The frame the viewer sees, drawn into the window's framebuffer. */
 static bool draw(Player *p, int width, int height)
 {
@@ -448,6 +461,8 @@ static int run_real_time(Player *p, RealClock *clock)
             diag_free(&p->runtime); /* printed by the sink */
             if (p->shot)
                 screenshot(p);
+        } else if (!hear(p)) { /* minimised: still heard */
+            return 1;
         }
         update_title(p);
         window_swap(p->win);

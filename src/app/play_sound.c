@@ -11,7 +11,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define BUFFERS 8
+#define BUFFERS 32
+/* Played once this much is queued (and again after running dry), so a
+ * frame late now and then is not a gap. */
+#define START_QUEUED (SOUND_MIX_RATE / 20)
 /* A frame longer than this (a pause, a slow load) plays only its end. */
 #define MAX_WINDOW (SOUND_MIX_RATE / 4)
 
@@ -22,7 +25,8 @@ struct PlaySound {
     ALuint source, buffers[BUFFERS];
     ALuint free_buffers[BUFFERS];
     int nfree;
-    bool started;
+    uint64_t queued;        /* samples in the buffers not yet played back */
+    uint64_t buffer_samples[BUFFERS]; /* by buffer name's place */
     double origin;          /* the time of sample 0 */
     uint64_t written;       /* samples mixed so far */
     double *mix;
@@ -30,6 +34,15 @@ struct PlaySound {
     int16_t *pcm;
     size_t pcm_cap;
 };
+
+/* The samples queued in buffer b. */
+static uint64_t *samples_of(PlaySound *ps, ALuint b)
+{
+    int k = 0;
+    while (k < BUFFERS - 1 && ps->buffers[k] != b)
+        k++;
+    return &ps->buffer_samples[k];
+}
 
 PlaySound *play_sound_new(void) { return calloc(1, sizeof(PlaySound)); }
 
@@ -77,8 +90,12 @@ void play_sound_frame(PlaySound *ps, const Frame *f, double t, DiagList *warning
     /* the buffers OpenAL has played come back */
     ALint done = 0;
     alGetSourcei(ps->source, AL_BUFFERS_PROCESSED, &done);
-    while (done-- > 0 && ps->nfree < BUFFERS)
-        alSourceUnqueueBuffers(ps->source, 1, &ps->free_buffers[ps->nfree++]);
+    while (done-- > 0 && ps->nfree < BUFFERS) {
+        ALuint back;
+        alSourceUnqueueBuffers(ps->source, 1, &back);
+        ps->free_buffers[ps->nfree++] = back;
+        ps->queued -= *samples_of(ps, back);
+    }
     if (ps->nfree == 0 || !GROW(ps->mix, ps->mix_cap, 2 * n, 4096) || !GROW(ps->pcm, ps->pcm_cap, 2 * n, 4096)) {
         ps->written = end; /* behind: this frame's sound is dropped */
         return;
@@ -91,10 +108,11 @@ void play_sound_frame(PlaySound *ps, const Frame *f, double t, DiagList *warning
     ALuint b = ps->free_buffers[--ps->nfree];
     alBufferData(b, AL_FORMAT_STEREO16, ps->pcm, (ALsizei)(2 * n * sizeof *ps->pcm), SOUND_MIX_RATE);
     alSourceQueueBuffers(ps->source, 1, &b);
+    *samples_of(ps, b) = n;
+    ps->queued += n;
     ALint state = 0;
     alGetSourcei(ps->source, AL_SOURCE_STATE, &state);
-    /* started with two frames queued, and again after running dry */
-    if (state != AL_PLAYING && BUFFERS - ps->nfree >= 2)
+    if (state != AL_PLAYING && ps->queued >= START_QUEUED)
         alSourcePlay(ps->source);
 }
 

@@ -21,6 +21,7 @@
 #include "../events/world.h"
 #include "../nodes/catalog.h"
 #include "../nodes/interaction.h"
+#include "../nodes/sound_mix.h"
 #include "../nodes/unimplemented.h"
 #include "../render/context.h"
 #include "../render/headless.h"
@@ -269,8 +270,9 @@ int cmd_snap(const Registry *reg, int argc, char **argv)
     size_t audio_ticks = 0;
     if (audio_path) {
         double span = (last_snap - first_tick) / SOUNDTRACK_TICK;
-        if (!(span < 1e7)) {
-            fprintf(stderr, "vrml snap: --audio: at most %g s of soundtrack\n", 1e7 * SOUNDTRACK_TICK);
+        double most = (double)SOUNDTRACK_MAX_SAMPLES / SOUND_MIX_RATE;
+        if (!(last_snap - first_tick <= most)) {
+            fprintf(stderr, "vrml snap: --audio: at most %.0f s of soundtrack (a WAV file's 4 GiB)\n", most);
             goto cleanup;
         }
         audio_ticks = (size_t)ceil(span);

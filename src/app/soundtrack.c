@@ -8,8 +8,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* WAV stops at 4 GiB: at most this many samples (6.7 hours). */
-#define SOUNDTRACK_MAX_SAMPLES ((uint64_t)(0xffffffffu - 44) / 4)
 
 static void put16(unsigned char *p, unsigned v)
 {

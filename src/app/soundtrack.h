@@ -16,6 +16,8 @@
  * snapshots' own ticks), as a player's frames would: clips start and
  * stop where the rules of 4.6.9 find them, and the listener moves. */
 #define SOUNDTRACK_TICK 0.01
+/* A WAV file stops at 4 GiB: 6.7 hours of it. */
+#define SOUNDTRACK_MAX_SAMPLES ((uint64_t)(0xffffffffu - 44) / 4)
 
 typedef struct {
     FILE *out;

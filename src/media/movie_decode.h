@@ -42,10 +42,13 @@ typedef struct {
      * valid until the next call. *index: its number from 0. NULL when
      * decoding fails or there is no video. */
     const unsigned char *(*frame)(MovieDecoder *m, double t, long *index);
-    /* The sound track, decoded whole (at most max_frames sample frames):
-     * interleaved floats in [-1, 1], malloc'd (the caller frees it). NULL
-     * when there is none or it cannot be decoded. */
-    float *(*audio)(MovieDecoder *m, size_t max_frames, size_t *frames, int *rate, int *channels);
+    /* The sound track, decoded whole (at most max_seconds of it, and two
+     * channels: a Sound plays no more), placed where the picture starts
+     * (led by silence when it begins later): interleaved floats in [-1,
+     * 1], malloc'd (the caller frees it). Frames whose channels or rate
+     * differ from the first one's are left out. NULL when there is none or
+     * it cannot be decoded. */
+    float *(*audio)(MovieDecoder *m, double max_seconds, size_t *frames, int *rate, int *channels);
     void (*close)(MovieDecoder *m);
 } MovieApi;
 

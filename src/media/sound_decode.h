@@ -15,11 +15,12 @@
 typedef struct {
     int version;             /* SOUND_API_VERSION */
     /* The sound in the file at path, or (path NULL) in the size bytes at
-     * data, decoded whole (at most max_frames sample frames): interleaved
-     * floats in [-1, 1], malloc'd (the caller frees it), with its sample
-     * rate and channel count. NULL with why when libsndfile cannot read it
-     * or it is empty. */
-    float *(*read)(const char *path, const unsigned char *data, size_t size, size_t max_frames, size_t *frames,
+     * data, decoded whole (at most max_seconds of it, and its first two
+     * channels: a Sound plays no more): interleaved floats in [-1, 1],
+     * malloc'd (the caller frees it), with its sample rate and the
+     * channels kept. NULL with why when libsndfile cannot read it or it is
+     * empty. */
+    float *(*read)(const char *path, const unsigned char *data, size_t size, double max_seconds, size_t *frames,
                    int *rate, int *channels, char *why, size_t whyn);
 } SoundApi;
 

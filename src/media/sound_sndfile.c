@@ -45,7 +45,7 @@ static sf_count_t memory_write(const void *src, sf_count_t n, void *user)
 
 static sf_count_t memory_tell(void *user) { return ((Memory *)user)->pos; }
 
-static float *sound_read(const char *path, const unsigned char *data, size_t size, size_t max_frames, size_t *frames,
+static float *sound_read(const char *path, const unsigned char *data, size_t size, double max_seconds, size_t *frames,
                          int *rate, int *channels, char *why, size_t whyn)
 {
     *frames = 0;
@@ -58,32 +58,46 @@ static float *sound_read(const char *path, const unsigned char *data, size_t siz
         snprintf(why, whyn, "not a sound file libsndfile reads (%s)", sf_strerror(NULL));
         return NULL;
     }
-    if (info.channels < 1 || info.channels > 8 || info.samplerate < 1 || info.samplerate > 384000 ||
+    if (info.channels < 1 || info.channels > 64 || info.samplerate < 1 || info.samplerate > 384000 ||
         info.frames <= 0) {
         snprintf(why, whyn, "%s", info.frames <= 0 ? "it holds no sound" : "it has an unusual layout");
         sf_close(f);
         return NULL;
     }
-    size_t n = (size_t)info.frames < max_frames ? (size_t)info.frames : max_frames;
-    float *out = malloc(n * (size_t)info.channels * sizeof *out);
+    /* the bound before anything is decoded: the file's own rate */
+    double limit = max_seconds * info.samplerate;
+    size_t n = (double)info.frames < limit ? (size_t)info.frames : (size_t)limit;
+    int keep = info.channels < 2 ? info.channels : 2;
+    float *out = n ? malloc(n * (size_t)keep * sizeof *out) : NULL;
+    float block[4096];
+    size_t per = sizeof block / sizeof *block / (size_t)info.channels;
     if (!out) {
-        snprintf(why, whyn, "out of memory");
+        snprintf(why, whyn, n ? "out of memory" : "it holds no sound");
         sf_close(f);
         return NULL;
     }
-    /* no normalisation games: integer samples map to [-1, 1) by their
-     * full scale */
+    /* integer samples map to [-1, 1) by their full scale */
     sf_command(f, SFC_SET_NORM_FLOAT, NULL, SF_TRUE);
-    sf_count_t got = sf_readf_float(f, out, (sf_count_t)n);
+    size_t got = 0;
+    while (got < n) {
+        size_t want = n - got < per ? n - got : per;
+        sf_count_t k = sf_readf_float(f, block, (sf_count_t)want);
+        if (k <= 0)
+            break;
+        for (sf_count_t i = 0; i < k; i++)
+            for (int c = 0; c < keep; c++)
+                out[(got + (size_t)i) * (size_t)keep + (size_t)c] = block[(size_t)i * (size_t)info.channels + (size_t)c];
+        got += (size_t)k;
+    }
     sf_close(f);
-    if (got <= 0) {
+    if (got == 0) {
         free(out);
         snprintf(why, whyn, "its samples could not be read");
         return NULL;
     }
-    *frames = (size_t)got;
+    *frames = got;
     *rate = info.samplerate;
-    *channels = info.channels;
+    *channels = keep;
     return out;
 }
 

@@ -187,14 +187,10 @@ SoundClip *sound_load(World *w, const Node *n, const Value *urls, char *why, siz
         } else if (ok && (api || (api = sound_api(w, reason, sizeof reason)))) {
             c = calloc(1, sizeof *c);
             char decode[300];
-            size_t max_frames = (size_t)MEDIA_MAX_SOUND_SECONDS * 384000;
             if (c)
-                c->samples = api->read(res.path, (const unsigned char *)res.data, res.size, max_frames, &c->frames,
-                                       &c->rate, &c->channels, decode, sizeof decode);
+                c->samples = api->read(res.path, (const unsigned char *)res.data, res.size, MEDIA_MAX_SOUND_SECONDS,
+                                       &c->frames, &c->rate, &c->channels, decode, sizeof decode);
             if (c && c->samples) {
-                /* at most an hour at its own rate */
-                if (c->frames > (size_t)MEDIA_MAX_SOUND_SECONDS * (size_t)c->rate)
-                    c->frames = (size_t)MEDIA_MAX_SOUND_SECONDS * (size_t)c->rate;
                 c->duration = (double)c->frames / c->rate;
             } else {
                 snprintf(reason, sizeof reason, "\"%s\": %s", url, c ? decode : "out of memory");
@@ -228,8 +224,8 @@ const SoundClip *media_sound(NodeMedia *m)
         SoundClip *c = calloc(1, sizeof *c);
         if (!c)
             return NULL;
-        c->samples = m->movie->api->audio(m->movie->decoder, (size_t)MEDIA_MAX_SOUND_SECONDS * 48000, &c->frames,
-                                          &c->rate, &c->channels);
+        c->samples = m->movie->api->audio(m->movie->decoder, MEDIA_MAX_SOUND_SECONDS, &c->frames, &c->rate,
+                                          &c->channels);
         if (c->samples && c->rate > 0) {
             c->duration = (double)c->frames / c->rate;
             m->sound = c;
@@ -240,9 +236,9 @@ const SoundClip *media_sound(NodeMedia *m)
     return m->sound;
 }
 
-void media_run_begin(NodeMedia *m, double from, double start, double rate, bool loop)
+void media_run_begin(NodeMedia *m, double from, double start, double rate, double duration)
 {
-    m->runs[m->nruns++ % MEDIA_RUNS] = (SoundRun){ from, INFINITY, start, rate, loop };
+    m->runs[m->nruns++ % MEDIA_RUNS] = (SoundRun){ from, INFINITY, start, rate, duration };
 }
 
 void media_run_end(NodeMedia *m, double to)

@@ -36,14 +36,17 @@ typedef struct {
 /* One playing of a clip (4.6.9): heard from `from` to `to` (INFINITY
  * while it plays on), its sound time 0 at `start` (startTime) and
  * advancing `rate` seconds a second (6.4 pitch, 6.28 speed: negative
- * plays backwards from the end), looping or not. */
+ * plays backwards from the end), cycle after cycle of `duration` (the
+ * node's: a movie's picture sets it) until `to`, which the node's
+ * rules set when the run ends (a set_loop while it plays changes only
+ * that). */
 typedef struct {
-    double from, to, start, rate;
-    bool loop;
+    double from, to, start, rate, duration;
 } SoundRun;
 
 #define MEDIA_RUNS 8           /* the latest runs kept for the mixer */
-#define MEDIA_MAX_SOUND_SECONDS 3600 /* of a clip decoded, at its rate */
+#define MEDIA_MAX_SOUND_SECONDS 600 /* of a clip decoded, two channels at
+                                       most: 230 MB at 48 kHz */
 
 typedef struct NodeMedia {
     Movie *movie;            /* MovieTexture: NULL when none of its urls
@@ -72,9 +75,9 @@ void sound_clip_free(SoundClip *c);
 /* The node's samples: an AudioClip's, or its movie's sound track, decoded
  * at the first call; NULL when it has none. */
 const SoundClip *media_sound(NodeMedia *m);
-/* For behaviours: a run begins (from, start, rate, loop as SoundRun), or
- * the one playing stops at `to`. */
-void media_run_begin(NodeMedia *m, double from, double start, double rate, bool loop);
+/* For behaviours: a run begins (from, start, rate, duration as
+ * SoundRun), or the one playing stops at `to`. */
+void media_run_begin(NodeMedia *m, double from, double start, double rate, double duration);
 void media_run_end(NodeMedia *m, double to);
 
 #endif

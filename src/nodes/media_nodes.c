@@ -207,7 +207,7 @@ static void media_tick(World *w, Node *n, double now)
     case TIMED_STARTS:
         s->ran = true;
         s->media.time = movie_time_at(n, s, now);
-        media_run_begin(&s->media, fmax(f.start, fmin(before, now)), f.start, rate_of(n, s), f.loop);
+        media_run_begin(&s->media, fmax(f.start, fmin(before, now)), f.start, rate_of(n, s), duration_of(s));
         emit_bool(w, n, s->f->is_active, true);
         return;
     case TIMED_RUNS:
@@ -226,6 +226,9 @@ static bool media_event_in(World *w, Node *n, int field, const Value *v)
         if (s->timed.active)
             finish(w, n, world_now(w));
         load(w, n, s); /* new media: duration_changed at the next tick */
+        /* and a new cycle: the rules start afresh, as at the load (a
+         * looping node that is running plays the new media at once) */
+        s->timed = (Timed){ 0 };
         return true;
     }
     TimedFields f = fields_of(n, s);

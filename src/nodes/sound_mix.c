@@ -82,7 +82,7 @@ static double sample(const SoundClip *c, size_t i, int ch)
 static void mix_run(const SoundClip *c, const SoundRun *r, double origin, uint64_t k0, uint64_t k1, double gl,
                     double gr, double *out)
 {
-    double d = c->duration, speed = fabs(r->rate);
+    double d = r->duration, speed = fabs(r->rate);
     if (!(d > 0) || speed == 0)
         return;
     for (uint64_t k = k0; k < k1; k++) {
@@ -90,7 +90,7 @@ static void mix_run(const SoundClip *c, const SoundRun *r, double origin, uint64
         if (t < r->from || t >= r->to)
             continue;
         double x = (t - r->start) * speed;
-        if (x < 0 || (!r->loop && x >= d))
+        if (x < 0)
             continue;
         double m = fmod(x, d);
         if (r->rate < 0)
@@ -98,7 +98,7 @@ static void mix_run(const SoundClip *c, const SoundRun *r, double origin, uint64
         double p = m * c->rate;
         size_t i = (size_t)p;
         double frac = p - (double)i;
-        size_t j = r->loop && i + 1 >= c->frames ? 0 : i + 1;
+        size_t j = i + 1 >= c->frames ? 0 : i + 1; /* a cycle wraps */
         double *o = &out[2 * (k - k0)];
         for (int ch = 0; ch < 2; ch++) {
             double s = sample(c, i, ch) * (1 - frac) + sample(c, j, ch) * frac;

@@ -38,9 +38,9 @@ def world(name, fields, texture=None):
                 % (texture or "colours.mpg", fields))
     return path
 
-def colours(name, fields, times):
+def colours(name, fields, times, texture=None):
     out = os.path.join(tmp, "out-" + name)
-    r = subprocess.run([snap, world(name, fields), "--at", ",".join(str(t) for t in times), "--size", "64x48",
+    r = subprocess.run([snap, world(name, fields, texture), "--at", ",".join(str(t) for t in times), "--size", "64x48",
                         "--out", out], capture_output=True, text=True)
     if r.returncode != 0 or "warning:" in r.stderr or "error:" in r.stderr:
         raise SystemExit("FAIL %s: exit %d: %s" % (name, r.returncode, r.stderr))
@@ -96,6 +96,59 @@ if r.returncode != 0 or not warned or px != (255, 255, 255):
     print("FAIL not a movie: exit %d, pixel %s: %s" % (r.returncode, px, r.stderr)); fails += 1
 else:
     print("ok   not a movie: warned, drawn untextured")
+
+# raw MPEG-1 video (6.28's "MPEG1-Video"), with B-frames: it has no
+# timestamps of its own, so the frames go by the decoder's order; the
+# frame at 0.98 s is the last red one (25 a second), at 1.02 s the first
+# green one
+raw = os.path.join(tmp, "raw.m1v")
+subprocess.run(["ffmpeg", "-v", "error", "-y"] + sources +
+               ["-filter_complex", "[0][1][2][3]concat=n=4:v=1[v]", "-map", "[v]", "-c:v", "mpeg1video",
+                "-q:v", "2", "-bf", "2", "-f", "mpeg1video", raw], check=True)
+got, _ = colours("raw", "startTime 0.001", [0.981, 1.021, 2.981, 3.021], "raw.m1v")
+for (t, want), px in zip([(0.981, "red"), (1.021, "green"), (2.981, "blue"), (3.021, "white")], got):
+    ok = all(abs(a - b) <= 8 for a, b in zip(px, RGB[want]))
+    print("%s  raw m1v with B-frames at %g: %s (wanted %s)" % ("ok  " if ok else "FAIL", t, px, want))
+    fails += 0 if ok else 1
+
+# a playlist posing as a movie (HLS, without its end: FFmpeg would wait
+# for more) is not a movie: warned of at once, never a hang, and it opens
+# nothing else
+with open(os.path.join(tmp, "list.mpg"), "w") as f:
+    f.write("#EXTM3U\n#EXT-X-TARGETDURATION:1\n#EXTINF:1,\ncolours.mpg\n")
+out = os.path.join(tmp, "out-list")
+try:
+    r = subprocess.run([snap, world("list", "", "list.mpg"), "--at", "0", "--size", "64x48", "--out", out],
+                       capture_output=True, text=True, timeout=60)
+    ok = r.returncode == 0 and "none of its 1 url could be read as a movie" in r.stderr
+except subprocess.TimeoutExpired:
+    ok, r = False, None
+print("%s  a playlist is not a movie: %s" % ("ok  " if ok else "FAIL", r.stderr.strip() if r else "timed out"))
+fails += 0 if ok else 1
+
+# a movie in a data: URL, its sound heard: the picture is the same with
+# and without --audio (the sound's demuxer reads on its own)
+import base64
+av = os.path.join(tmp, "av.mpg")
+subprocess.run(["ffmpeg", "-v", "error", "-y"] + sources +
+               ["-f", "lavfi", "-i", "sine=frequency=441:duration=4", "-filter_complex",
+                "[0][1][2][3]concat=n=4:v=1[v]", "-map", "[v]", "-map", "4:a", "-c:v", "mpeg1video", "-q:v", "2",
+                "-c:a", "mp2", "-f", "mpeg", av], check=True)
+url = "data:video/mpeg;base64," + base64.b64encode(open(av, "rb").read()).decode()
+path = os.path.join(tmp, "data.wrl")
+with open(path, "w") as f:
+    f.write('#VRML V2.0 utf8\nViewpoint { position 0 0 2 }\nShape { appearance Appearance { texture DEF M '
+            'MovieTexture { url "%s" startTime 0.5 } } geometry Box { size 2 2 0.1 } }\nSound { source USE M }\n' % url)
+images = []
+for extra in ([], ["--audio", os.path.join(tmp, "data.wav")]):
+    out = os.path.join(tmp, "out-data%d" % len(images))
+    subprocess.run([snap, path, "--at", "0,1.7,2.7", "--size", "64x48", "--out", out] + extra, check=True,
+                   capture_output=True)
+    images.append([open(os.path.join(out, "%04d.png" % k), "rb").read() for k in range(3)])
+px = read_png(os.path.join(tmp, "out-data0", "0001.png"))(32, 24)
+ok = images[0] == images[1] and all(abs(a - b) <= 8 for a, b in zip(px, RGB["green"]))
+print("%s  a data: movie: the same pictures with its sound heard (%s at 1.7 s)" % ("ok  " if ok else "FAIL", px))
+fails += 0 if ok else 1
 
 # the same bytes on every run
 _, a = colours("again-a", "startTime 0 loop TRUE speed -1.5", [0.3, 1.7, 3.1])

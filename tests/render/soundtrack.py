@@ -24,13 +24,18 @@ with wave.open(os.path.join(tmp, "tone.wav"), "wb") as w:
                            for k in range(RATE)))
 fails = 0
 
-def soundtrack(name, sound, until=2.0, viewpoint="Viewpoint { position 0 0 0 }"):
+def soundtrack(name, sound, until=2.0, viewpoint="Viewpoint { position 0 0 0 }", timeline=None):
     path = os.path.join(tmp, name + ".wrl")
     with open(path, "w") as f:
         f.write("#VRML V2.0 utf8\n%s\n%s\n" % (viewpoint, sound))
     wav = os.path.join(tmp, name + ".wav")
+    extra = []
+    if timeline:
+        with open(os.path.join(tmp, name + ".txt"), "w") as f:
+            f.write(timeline)
+        extra = ["--timeline", os.path.join(tmp, name + ".txt")]
     r = subprocess.run([snap, path, "--at", "0,%g" % until, "--size", "16x16", "--out", os.path.join(tmp, "o-" + name),
-                        "--audio", wav], capture_output=True, text=True)
+                        "--audio", wav] + extra, capture_output=True, text=True)
     if r.returncode != 0:
         raise SystemExit("FAIL %s: exit %d: %s" % (name, r.returncode, r.stderr))
     with wave.open(wav) as w:
@@ -87,6 +92,31 @@ heard = [k for k, v in enumerate(left) if abs(v) > 1e-4]
 check("pitch 2: heard for 0.5 s", heard[-1] - heard[0], 0.5 * RATE, 3)
 crossings = sum(1 for k in range(heard[0] + 1, heard[0] + int(0.5 * RATE)) if (left[k - 1] < 0) != (left[k] < 0))
 check("pitch 2: 882 Hz (crossings in 0.5 s)", crossings, 882, 3)
+# set_loop TRUE while it plays (4.6.9): it plays on past its first cycle
+left, _, _ = soundtrack("set-loop", clip("startTime 0.1", sphere), 2.5, timeline="0.5 set A.loop TRUE\n")
+heard = [k for k, v in enumerate(left) if abs(v) > 1e-4]
+check("set_loop TRUE while playing: still heard at the end (2.5 s)", heard[-1] / RATE, 2.5, 0.01)
+# a url given while it runs: a looping clip whose file was missing plays
+# the new one at once
+left, _, _ = soundtrack("set-url", 'Sound { source DEF A AudioClip { url "missing.wav" loop TRUE } %s }' % sphere,
+                        1.5, timeline='0.5 set A.url "tone.wav"\n')
+heard = [k for k, v in enumerate(left) if abs(v) > 1e-4]
+check("a url given at 0.5 s to a looping clip: heard from then", heard[0] / RATE if heard else -1, 0.5, 0.011)
+# a movie whose sound track turns from stereo to mono halfway: no crash,
+# the part in the first layout heard
+parts = []
+for k, layout in enumerate(("stereo", "mono")):
+    part = os.path.join(tmp, "part%d.mpg" % k)
+    subprocess.run(["ffmpeg", "-v", "error", "-y", "-f", "lavfi", "-i", "color=red:s=64x48:r=25:d=0.5", "-f", "lavfi",
+                    "-i", "sine=frequency=441:duration=0.5", "-ac", "2" if layout == "stereo" else "1", "-c:v",
+                    "mpeg1video", "-c:a", "mp2", "-f", "mpeg", part], check=True)
+    parts.append(open(part, "rb").read())
+with open(os.path.join(tmp, "turns.mpg"), "wb") as f:
+    f.write(b"".join(parts))
+left, _, err = soundtrack("turns", 'Shape { appearance Appearance { texture DEF M MovieTexture { url "turns.mpg" '
+                          'startTime 0.1 } } geometry Box {} }\nSound { source USE M %s }' % sphere, 1.2)
+# (ffmpeg makes its stereo from the mono sine at -3 dB a channel)
+check("a sound track that changes layout: heard", max(abs(v) for v in left), 0.125 / math.sqrt(2), 0.01)
 # 4. spatialize TRUE: equal power; a source right of the listener is all
 # right, one ahead is centred, one 45 degrees right is cos/sin of 3 pi / 8
 for name, pos, p in (("right", (1, 0, 0), 1.0), ("ahead", (0, 0, -1), 0.0), ("45", (0.7071068, 0, -0.7071068), 0.7071068)):
