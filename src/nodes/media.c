@@ -21,76 +21,70 @@ static bool unreadable(const Resource *r, const char *url, char *why, size_t why
     return true;
 }
 
+/* One of our decoder libraries, opened at most once a world. */
+typedef struct {
+    bool tried;
+    const void *api;         /* its API struct, whose first member is its
+                                version; NULL: it could not be had */
+    char why[512];
+} Library;
+
 /* The decoder libraries a world has opened (a world extension). */
 typedef struct {
-    bool movie_tried, sound_tried;
-    const MovieApi *movie;
-    const SoundApi *sound;
-    char movie_why[512], sound_why[512];
+    Library movie, sound;
 } Libraries;
 
 static const WorldExtension libraries_ops = { .free = free };
 
-static Libraries *libraries(World *w)
+/* The API of library `name` (what, for messages), by its one function
+ * `symbol`, when its version is `version`; NULL with why. The library
+ * stays mapped (plugin.h): its handle is not kept. */
+static const void *library_api(World *w, Library *(*which)(Libraries *), const char *name, const char *symbol,
+                               int version, const char *what, char *why, size_t whyn)
 {
-    Libraries *l = world_extension(w, &libraries_ops);
-    if (l)
-        return l;
-    l = calloc(1, sizeof *l);
-    if (l && !world_extend(w, &libraries_ops, l)) {
-        free(l);
+    Libraries *all = world_extension(w, &libraries_ops);
+    if (!all) {
+        all = calloc(1, sizeof *all);
+        if (all && !world_extend(w, &libraries_ops, all)) {
+            free(all);
+            all = NULL;
+        }
+    }
+    if (!all) {
+        snprintf(why, whyn, "out of memory");
         return NULL;
     }
-    return l;
+    Library *l = which(all);
+    if (!l->tried) {
+        l->tried = true;
+        char reason[256] = "";
+        void *lib = plugin_open(name, reason, sizeof reason);
+        const void *(*fn)(void) = lib ? (const void *(*)(void))plugin_function(lib, symbol) : NULL;
+        const void *api = fn ? fn() : NULL;
+        if (api && *(const int *)api == version)
+            l->api = api;
+        else
+            snprintf(l->why, sizeof l->why, "the %s %s could not be opened (%s)", what, name,
+                     reason[0] ? reason : "wrong version");
+    }
+    if (!l->api)
+        snprintf(why, whyn, "%s", l->why);
+    return l->api;
+}
+
+static Library *movie_library(Libraries *all) { return &all->movie; }
+static Library *sound_library(Libraries *all) { return &all->sound; }
+
+static const MovieApi *movie_api(World *w, char *why, size_t whyn)
+{
+    return library_api(w, movie_library, MOVIE_LIBRARY_NAME, MOVIE_API_SYMBOL, MOVIE_API_VERSION, "movie decoder",
+                       why, whyn);
 }
 
 static const SoundApi *sound_api(World *w, char *why, size_t whyn)
 {
-    Libraries *l = libraries(w);
-    if (!l) {
-        snprintf(why, whyn, "out of memory");
-        return NULL;
-    }
-    if (!l->sound_tried) {
-        l->sound_tried = true;
-        char reason[256] = "";
-        void *lib = plugin_open(SOUND_LIBRARY_NAME, reason, sizeof reason);
-        SoundApiFn fn = lib ? (SoundApiFn)plugin_function(lib, SOUND_API_SYMBOL) : NULL;
-        const SoundApi *api = fn ? fn() : NULL;
-        if (api && api->version == SOUND_API_VERSION)
-            l->sound = api;
-        else
-            snprintf(l->sound_why, sizeof l->sound_why, "the sound reader %s could not be opened (%s)",
-                     SOUND_LIBRARY_NAME, reason[0] ? reason : "wrong version");
-    }
-    if (!l->sound)
-        snprintf(why, whyn, "%s", l->sound_why);
-    return l->sound;
-}
-
-static const MovieApi *movie_api(World *w, char *why, size_t whyn)
-{
-    Libraries *l = libraries(w);
-    if (!l) {
-        snprintf(why, whyn, "out of memory");
-        return NULL;
-    }
-    if (!l->movie_tried) {
-        l->movie_tried = true;
-        char reason[256] = "";
-        /* the library stays mapped (plugin.h): its handle is not kept */
-        void *lib = plugin_open(MOVIE_LIBRARY_NAME, reason, sizeof reason);
-        MovieApiFn fn = lib ? (MovieApiFn)plugin_function(lib, MOVIE_API_SYMBOL) : NULL;
-        const MovieApi *api = fn ? fn() : NULL;
-        if (api && api->version == MOVIE_API_VERSION)
-            l->movie = api;
-        else
-            snprintf(l->movie_why, sizeof l->movie_why, "the movie decoder %s could not be opened (%s)",
-                     MOVIE_LIBRARY_NAME, reason[0] ? reason : "wrong version");
-    }
-    if (!l->movie)
-        snprintf(why, whyn, "%s", l->movie_why);
-    return l->movie;
+    return library_api(w, sound_library, SOUND_LIBRARY_NAME, SOUND_API_SYMBOL, SOUND_API_VERSION, "sound reader",
+                       why, whyn);
 }
 
 Movie *movie_load(World *w, const Node *n, const Value *urls, char *why, size_t whyn)

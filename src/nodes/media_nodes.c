@@ -160,21 +160,13 @@ static void media_destroy(World *w, Node *n)
     world_set_state(w, n, NULL);
 }
 
-static void emit_bool(World *w, Node *n, int field, bool b)
-{
-    Value v;
-    value_init(&v, VT_SFBool);
-    v.u.b = b;
-    world_send_out(w, n, field, &v);
-}
-
 static void finish(World *w, Node *n, double end)
 {
     MediaState *s = world_state(w, n);
     s->media.time = movie_time_at(n, s, end);
     media_run_end(&s->media, end);
     timed_stop(&s->timed, world_now(w));
-    emit_bool(w, n, s->f->is_active, false);
+    timed_send_bool(w, n, s->f->is_active, false);
 }
 
 static void media_tick(World *w, Node *n, double now)
@@ -187,10 +179,7 @@ static void media_tick(World *w, Node *n, double now)
     if (!s->told) {
         /* 6.28, 6.4: sent as soon as the media is loaded */
         s->told = true;
-        Value v;
-        value_init(&v, VT_SFTime);
-        v.u.t = duration_of(s);
-        world_send_out(w, n, s->f->duration_changed, &v);
+        timed_send_time(w, n, s->f->duration_changed, duration_of(s));
     }
     double before = s->timed.ticked ? s->timed.last_tick : now;
     TimedFields f = fields_of(n, s);
@@ -208,7 +197,7 @@ static void media_tick(World *w, Node *n, double now)
         s->ran = true;
         s->media.time = movie_time_at(n, s, now);
         media_run_begin(&s->media, fmax(f.start, fmin(before, now)), f.start, rate_of(n, s), duration_of(s));
-        emit_bool(w, n, s->f->is_active, true);
+        timed_send_bool(w, n, s->f->is_active, true);
         return;
     case TIMED_RUNS:
         s->media.time = movie_time_at(n, s, now);

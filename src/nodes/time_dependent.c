@@ -12,6 +12,22 @@ static bool running_at(const TimedFields *f, double now)
     return f->loop || now < f->start + f->cycle;
 }
 
+void timed_send_bool(World *w, Node *n, int field, bool b)
+{
+    Value v;
+    value_init(&v, VT_SFBool);
+    v.u.b = b;
+    world_send_out(w, n, field, &v);
+}
+
+void timed_send_time(World *w, Node *n, int field, double t)
+{
+    Value v;
+    value_init(&v, VT_SFTime);
+    v.u.t = t;
+    world_send_out(w, n, field, &v);
+}
+
 double timed_cycle_begin(const TimedFields *f, double t)
 {
     if (!isfinite(f->cycle))

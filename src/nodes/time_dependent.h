@@ -66,6 +66,10 @@ double timed_end(const Timed *s, const TimedFields *f);
 /* The beginning of the cycle that t falls in. */
 double timed_cycle_begin(const TimedFields *f, double t);
 
+/* For the nodes' behaviours: eventOut `field` of n sends b or t now. */
+void timed_send_bool(World *w, Node *n, int field, bool b);
+void timed_send_time(World *w, Node *n, int field, double t);
+
 /* Which of the node's fields an event is for. */
 typedef enum {
     TIMED_START,          /* startTime */

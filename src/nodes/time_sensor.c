@@ -46,22 +46,6 @@ static float fraction_at(const Node *n, double t)
     return (float)f;
 }
 
-static void emit_bool(World *w, Node *n, int field, bool b)
-{
-    Value v;
-    value_init(&v, VT_SFBool);
-    v.u.b = b;
-    world_send_out(w, n, field, &v);
-}
-
-static void emit_time(World *w, Node *n, int field, double t)
-{
-    Value v;
-    value_init(&v, VT_SFTime);
-    v.u.t = t;
-    world_send_out(w, n, field, &v);
-}
-
 static void emit_fraction(World *w, Node *n, float f)
 {
     Value v;
@@ -81,9 +65,9 @@ static TimedFields fields_of(const Node *n)
 static void finish(World *w, Node *n, double end)
 {
     emit_fraction(w, n, fraction_at(n, end));
-    emit_time(w, n, F_TimeSensor_time, end);
+    timed_send_time(w, n, F_TimeSensor_time, end);
     timed_stop(world_state(w, n), world_now(w));
-    emit_bool(w, n, F_TimeSensor_isActive, false);
+    timed_send_bool(w, n, F_TimeSensor_isActive, false);
 }
 
 static void ts_tick(World *w, Node *n, double now)
@@ -101,15 +85,15 @@ static void ts_tick(World *w, Node *n, double now)
         finish(w, n, end);
         return;
     case TIMED_STARTS:
-        emit_bool(w, n, F_TimeSensor_isActive, true);
+        timed_send_bool(w, n, F_TimeSensor_isActive, true);
         break;
     case TIMED_RUNS:
         break;
     }
     if (new_cycle)
-        emit_time(w, n, F_TimeSensor_cycleTime, s->cycle_start);
+        timed_send_time(w, n, F_TimeSensor_cycleTime, s->cycle_start);
     emit_fraction(w, n, fraction_at(n, now));
-    emit_time(w, n, F_TimeSensor_time, now);
+    timed_send_time(w, n, F_TimeSensor_time, now);
 }
 
 static bool ts_event_in(World *w, Node *n, int field, const Value *v)
