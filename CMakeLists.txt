@@ -2,6 +2,8 @@ cmake_minimum_required(VERSION 3.20)
 project(vrml C)
 
 set(CMAKE_C_STANDARD 11)
+# every library is also part of libvrml.so (the public API)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 set(CMAKE_C_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
@@ -256,6 +258,21 @@ target_link_libraries(vrml_headless PUBLIC vrml_snapshot PkgConfig::OSMESA)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 add_library(vrml_window STATIC src/render/context_glfw.c)
 target_link_libraries(vrml_window PUBLIC vrml_glad PkgConfig::GLFW)
+
+# libvrml: the public C API (include/vrml/vrml.h) over all of the above,
+# as a shared library exporting only vrml_* (a version script hides the
+# rest) and as one static archive. The plugins it opens are installed in
+# lib/vrml, which its run path names.
+set(VRML_VERSION 0.13.0)
+add_library(vrml_shared SHARED src/lib/vrml_world.c src/lib/vrml_view.c)
+set_target_properties(vrml_shared PROPERTIES OUTPUT_NAME vrml VERSION ${VRML_VERSION} SOVERSION 0
+  C_VISIBILITY_PRESET hidden INSTALL_RPATH "$ORIGIN/vrml"
+  LINK_DEPENDS ${PROJECT_SOURCE_DIR}/src/lib/libvrml.map)
+target_include_directories(vrml_shared PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(vrml_shared PRIVATE vrml_headless)
+target_link_options(vrml_shared PRIVATE -Wl,--version-script=${PROJECT_SOURCE_DIR}/src/lib/libvrml.map
+  -Wl,--no-undefined)
 
 add_executable(vrml-snap src/app/snap_main.c src/app/options.c src/app/snap_cmd.c src/app/soundtrack.c)
 target_link_libraries(vrml-snap PRIVATE vrml_headless)

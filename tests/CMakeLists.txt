@@ -99,6 +99,12 @@ add_test(NAME snap_fields COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/snap_fields
 add_test(NAME background_panorama COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/panorama.py $<TARGET_FILE:vrml-snap>)
 # Text placement measured on images (issue 12, 6.47, 6.20.3)
 add_test(NAME text_placement COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/text_placement.py $<TARGET_FILE:vrml-snap>)
+# The public API (issue 13), through the shared library and its header
+add_executable(test_api test_api.c)
+target_link_libraries(test_api PRIVATE vrml_shared vrml_sha256 PkgConfig::CMOCKA)
+add_test(NAME test_api COMMAND test_api $<TARGET_FILE:vrml> $<TARGET_FILE:vrml-snap> ${PROJECT_SOURCE_DIR}/worlds)
+set_tests_properties(test_api PROPERTIES
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/render/lsan.supp")
 # AudioClip and Sound: the soundtrack of snap --audio on a tone (issue 12, 6.4, 6.42)
 add_test(NAME soundtrack COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/soundtrack.py $<TARGET_FILE:vrml>
          $<TARGET_FILE:vrml-snap>)

@@ -106,42 +106,64 @@ static bool parse_line(World *w, char *line, TimelineEntry *e, char *err, size_t
         return input_parse(p, &e->in, err, n);
     }
     p = skip_space(p + 3);
-    char *dot = strchr(p, '.');
-    end = p;
-    while (*end && *end != ' ' && *end != '\t')
-        end++;
-    if (!dot || dot > end) {
-        snprintf(err, n, "expected NODE.FIELD after 'set'");
+    char *end_name = p;
+    while (*end_name && *end_name != ' ' && *end_name != '\t')
+        end_name++;
+    char saved = *end_name;
+    *end_name = '\0';
+    bool ok = timeline_event(w, p, skip_space(end_name + (saved ? 1 : 0)), &e->node, &e->field, &e->value, err, n);
+    *end_name = saved;
+    return ok;
+}
+
+bool timeline_event(World *w, const char *node_field, const char *value_text, Node **node_out, int *field_out,
+                    Value *value, char *err, size_t n)
+{
+    value_init(value, VT_SFBool);
+    const char *dot = strchr(node_field, '.');
+    if (!dot || dot == node_field || !dot[1]) {
+        snprintf(err, n, "expected NODE.FIELD, found '%s'", node_field);
         return false;
     }
-    *dot = '\0';
-    char saved = *end;
-    *end = '\0';
-    Node *node = world_find(w, p);
+    char label[512];
+    if ((size_t)(dot - node_field) >= sizeof label) {
+        snprintf(err, n, "unknown node '%.*s...'", 40, node_field);
+        return false;
+    }
+    memcpy(label, node_field, (size_t)(dot - node_field));
+    label[dot - node_field] = '\0';
+    Node *node = world_find(w, label);
     if (!node) {
-        snprintf(err, n, "unknown node '%s'", p);
+        snprintf(err, n, "unknown node '%s'", label);
         return false;
     }
     Access acc;
     int field = node_type_event(node->type, dot + 1, true, &acc);
     if (field < 0 || (acc != ACC_EVENTIN && acc != ACC_EXPOSED)) {
-        snprintf(err, n, "%s (%s) has no eventIn '%s'", p, node->type->name, dot + 1);
+        snprintf(err, n, "%s (%s) has no eventIn '%s'", label, node->type->name, dot + 1);
         return false;
     }
-    *end = saved;
-    char *value = skip_space(end);
     ValueType type = node->type->fields[field].type;
-    e->node = node;
-    e->field = field;
-    if (type == VT_SFNode || type == VT_MFNode)
-        return parse_nodes(w, value, type, &e->value, err, n);
-    DiagList d;
-    diag_init(&d);
-    bool ok = vrml_parse_value_text(value, type, &e->value, &d);
-    if (!ok)
-        snprintf(err, n, "expected %s value for %s.%s: %s", value_type_name(type), p, dot + 1,
-                 d.count ? d.items[0].message : "bad value");
-    diag_free(&d);
+    *node_out = node;
+    *field_out = field;
+    char *text = str_dup(value_text);
+    if (!text) {
+        snprintf(err, n, "out of memory");
+        return false;
+    }
+    bool ok;
+    if (type == VT_SFNode || type == VT_MFNode) {
+        ok = parse_nodes(w, skip_space(text), type, value, err, n);
+    } else {
+        DiagList d;
+        diag_init(&d);
+        ok = vrml_parse_value_text(text, type, value, &d);
+        if (!ok)
+            snprintf(err, n, "expected %s value for %s.%s: %s", value_type_name(type), label, dot + 1,
+                     d.count ? d.items[0].message : "bad value");
+        diag_free(&d);
+    }
+    free(text);
     return ok;
 }
 

@@ -33,4 +33,10 @@ typedef struct {
 bool timeline_load(const char *path, World *w, Timeline *out, DiagList *diags);
 void timeline_free(Timeline *t);
 
+/* A `set` line's event: the eventIn or exposedField node_field
+ * ("LABEL.FIELD") of the world, and value_text parsed for its type (node
+ * labels for SFNode/MFNode). False with why in err (*value empty). */
+bool timeline_event(World *w, const char *node_field, const char *value_text, Node **node, int *field,
+                    Value *value, char *err, size_t n);
+
 #endif

@@ -14,6 +14,9 @@ typedef struct OffscreenContext OffscreenContext;
  * with an error in diags. */
 OffscreenContext *offscreen_new(int width, int height, DiagList *diags);
 void offscreen_free(OffscreenContext *c);
+/* Makes c the current context again (another was made current since:
+ * a second view); false when OSMesa refuses. */
+bool offscreen_make_current(OffscreenContext *c);
 /* After glFinish: the RGBA pixels, rows bottom to top (GL's order). */
 const unsigned char *offscreen_pixels(const OffscreenContext *c);
 

@@ -52,4 +52,9 @@ void offscreen_free(OffscreenContext *c)
     free(c);
 }
 
+bool offscreen_make_current(OffscreenContext *c)
+{
+    return OSMesaMakeCurrent(c->ctx, c->pixels, GL_UNSIGNED_BYTE, c->width, c->height);
+}
+
 const unsigned char *offscreen_pixels(const OffscreenContext *c) { return c->pixels; }

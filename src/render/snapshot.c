@@ -82,7 +82,8 @@ bool snapshot_draw(Headless *h, SnapshotPixels pixels, void *user, const Snapsho
             ok = false;
         } else {
             to_rgb(rgba, width, height, ss, rgb);
-            ok = snapshot_write(sink, index, t, rgb, width, height, w, s, &f, camera_headlight_on(&f), diags);
+            ok = !sink ||
+                 snapshot_write(sink, index, t, rgb, width, height, w, s, &f, camera_headlight_on(&f), diags);
         }
     }
     frame_free(&f);

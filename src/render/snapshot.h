@@ -31,7 +31,8 @@ typedef const unsigned char *(*SnapshotPixels)(void *user, int width, int height
 /* Draws the scene as it is now (width*ss x height*ss; ss 2 is --aa, a
  * fixed 2x2 box filter) through h into the current GL context, takes its
  * pixels from pixels(user, ...) into rgb (width*height*3 bytes, rows top
- * to bottom) and writes snapshot `index` to the sink. The bound nodes are
+ * to bottom) and writes snapshot `index` to the sink (NULL: the pixels
+ * only, for the library's views). The bound nodes are
  * the World's (4.6.10). Warnings and errors to diags. This file links no
  * context: the OSMesa programs and the player share it. */
 bool snapshot_draw(Headless *h, SnapshotPixels pixels, void *user, const SnapshotSink *sink, int index,
