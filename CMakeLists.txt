@@ -283,6 +283,71 @@ pkg_check_modules(OPENAL REQUIRED IMPORTED_TARGET openal)
 add_executable(vrml-play src/app/play_main.c src/app/options.c src/app/play_cmd.c src/app/play_sound.c)
 target_link_libraries(vrml-play PRIVATE vrml_snapshot vrml_window PkgConfig::OPENAL)
 
+# ---- libvrml.a: the API and every library under it in one archive ----
+set(VRML_ARCHIVES vrml_core vrml_events vrml_duktape vrml_objects_js vrml_script vrml_nodes vrml_render_math vrml_glad vrml_gl
+  vrml_png vrml_sha256 vrml_snapshot vrml_headless vrml_api_objects)
+add_library(vrml_api_objects STATIC src/lib/vrml_world.c src/lib/vrml_view.c)
+target_include_directories(vrml_api_objects PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(vrml_api_objects PRIVATE vrml_headless)
+set(VRML_MRI "CREATE ${CMAKE_BINARY_DIR}/libvrml.a\n")
+foreach(a ${VRML_ARCHIVES})
+  string(APPEND VRML_MRI "ADDLIB $<TARGET_FILE:${a}>\n")
+endforeach()
+# Text's tessellator, from GLU's archive, comes along (only its objects
+# are ever taken from it)
+string(APPEND VRML_MRI "ADDLIB ${GLU_ARCHIVE}\nSAVE\nEND\n")
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/libvrml.mri CONTENT "${VRML_MRI}")
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/libvrml.a
+  COMMAND ${CMAKE_COMMAND} -E remove -f ${CMAKE_BINARY_DIR}/libvrml.a
+  COMMAND ${CMAKE_AR} -M < ${CMAKE_BINARY_DIR}/libvrml.mri
+  DEPENDS ${VRML_ARCHIVES} ${CMAKE_BINARY_DIR}/libvrml.mri
+  COMMENT "Merging libvrml.a")
+add_custom_target(vrml_static ALL DEPENDS ${CMAKE_BINARY_DIR}/libvrml.a)
+
+# ---- Installation: cmake --install BUILD --prefix P ----
+include(GNUInstallDirs)
+set(VRML_PLUGINS vrml_image_oiio vrml_net_curl vrml_movie_ffmpeg vrml_sound_sndfile)
+set_target_properties(vrml vrml-snap vrml-play PROPERTIES
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}/vrml")
+install(TARGETS vrml vrml-snap vrml-play RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS vrml_shared EXPORT vrmlTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set_target_properties(vrml_shared PROPERTIES EXPORT_NAME vrml)
+install(FILES ${CMAKE_BINARY_DIR}/libvrml.a DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS ${VRML_PLUGINS} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/vrml)
+install(FILES include/vrml/vrml.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vrml)
+install(FILES doc/vrml.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+# pkg-config: the shared library; --static lists what libvrml.a needs
+set(VRML_PC_PRIVATE "-lOSMesa -lpng16 -lfontconfig -lfreetype -lz -lm -ldl -lpthread")
+# its prefix found from where it lies, so --install --prefix P and the
+# Debian package both give a right one
+file(RELATIVE_PATH VRML_PC_UP "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
+configure_file(cmake/vrml.pc.in ${CMAKE_BINARY_DIR}/vrml.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/vrml.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+# CMake: find_package(vrml) gives vrml::vrml
+include(CMakePackageConfigHelpers)
+install(EXPORT vrmlTargets NAMESPACE vrml:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vrml)
+configure_package_config_file(cmake/vrmlConfig.cmake.in ${CMAKE_BINARY_DIR}/vrmlConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vrml)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/vrmlConfigVersion.cmake VERSION ${VRML_VERSION}
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/vrmlConfig.cmake ${CMAKE_BINARY_DIR}/vrmlConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vrml)
+
+# ---- A Debian package: cpack -G DEB in the build folder ----
+set(CPACK_PACKAGE_NAME vrml)
+set(CPACK_PACKAGE_VERSION ${VRML_VERSION})
+set(CPACK_PACKAGE_CONTACT "vrml maintainers <vrml@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "VRML97 runtime: the vrml programs and libvrml")
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+# what every installed program, library and plugin links, as Debian sees it
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core, fontconfig")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+include(CPack)
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

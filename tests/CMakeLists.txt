@@ -105,6 +105,13 @@ target_link_libraries(test_api PRIVATE vrml_shared vrml_sha256 PkgConfig::CMOCKA
 add_test(NAME test_api COMMAND test_api $<TARGET_FILE:vrml> $<TARGET_FILE:vrml-snap> ${PROJECT_SOURCE_DIR}/worlds)
 set_tests_properties(test_api PROPERTIES
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/render/lsan.supp")
+# libvrml installed into a temporary prefix, the examples built from it
+# (issue 13). Not in the sanitizer build: programs built against an ASan
+# library need the sanitizer too.
+if(NOT VRML_SANITIZE)
+  add_test(NAME install_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_check.sh ${CMAKE_BINARY_DIR}
+           ${PROJECT_SOURCE_DIR})
+endif()
 # AudioClip and Sound: the soundtrack of snap --audio on a tone (issue 12, 6.4, 6.42)
 add_test(NAME soundtrack COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/soundtrack.py $<TARGET_FILE:vrml>
          $<TARGET_FILE:vrml-snap>)

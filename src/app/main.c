@@ -29,6 +29,7 @@ static int usage(FILE *out)
           "                            run on a simulated clock, print delivered events\n"
           "       vrml snap FILE --out DIR [--at T,...] [--every S --until U] [--timeline FILE]\n"
           "                            [--size WxH] [--viewpoint NAME] [--fields A.x,...] [--aa]\n"
+          "                            [--audio FILE.wav]\n"
           "                            render headless images and a state log\n"
           "       vrml play FILE [--size WxH] [--viewpoint NAME] [--record FILE]\n"
           "                      [--timeline FILE [--step DT] --out DIR]\n"
