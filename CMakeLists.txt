@@ -63,9 +63,14 @@ add_library(vrml_core STATIC
   src/core/writer.c)
 find_package(Threads REQUIRED)
 target_link_libraries(vrml_core PUBLIC ZLIB::ZLIB m ${CMAKE_DL_LIBS} Threads::Threads)
-# where plugin.h looks last for the libraries it opens (the sanitizers'
-# dlopen ignores the run path)
-target_compile_definitions(vrml_core PRIVATE VRML_PLUGIN_DIR="${CMAKE_BINARY_DIR}")
+# where plugin.h looks last for the libraries it opens: where they are
+# installed, and in a sanitizer build the build folder (the sanitizers'
+# dlopen ignores the run path); no other build bakes its folder in
+include(GNUInstallDirs)
+target_compile_definitions(vrml_core PRIVATE VRML_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/vrml")
+if(VRML_SANITIZE)
+  target_compile_definitions(vrml_core PRIVATE VRML_PLUGIN_DIR="${CMAKE_BINARY_DIR}")
+endif()
 
 # The network fetcher (http, https through libcurl, and the disk cache),
 # a shared library no program links: the URL loader opens it at a
@@ -319,7 +324,8 @@ install(TARGETS ${VRML_PLUGINS} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/vrml
 install(FILES include/vrml/vrml.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vrml)
 install(FILES doc/vrml.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 # pkg-config: the shared library; --static lists what libvrml.a needs
-set(VRML_PC_PRIVATE "-lOSMesa -lpng16 -lfontconfig -lfreetype -lz -lm -ldl -lpthread")
+set(VRML_PC_REQUIRES_PRIVATE "osmesa libpng fontconfig freetype2 zlib")
+set(VRML_PC_PRIVATE "-lm -ldl -lpthread")
 # its prefix found from where it lies, so --install --prefix P and the
 # Debian package both give a right one
 file(RELATIVE_PATH VRML_PC_UP "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
@@ -344,6 +350,7 @@ set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 # what every installed program, library and plugin links, as Debian sees it
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON) # shlibs and the ldconfig trigger
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core, fontconfig")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 include(CPack)

@@ -98,6 +98,14 @@ static void test_errors(void **state)
     assert_null(vrml_view_new(0, 10, &error));
     expect_error(error, "1 to 8192");
     assert_int_equal(vrml_view_render(NULL, NULL, NULL), -1);
+    vrml_view *v = vrml_view_new(8, 8, NULL);
+    w = vrml_world_open(world_path("animated_lights.wrl"), NULL);
+    unsigned char px[8 * 8 * 3];
+    assert_int_equal(vrml_view_render(v, w, px), -1); /* no tick yet */
+    assert_int_equal(vrml_world_advance(w, 0), 0);
+    assert_int_equal(vrml_view_render(v, w, px), 0);
+    vrml_world_close(w);
+    vrml_view_free(v);
 }
 
 typedef struct {
@@ -261,15 +269,96 @@ static void test_two_worlds_two_views(void **state)
     assert_int_equal(vrml_view_render(va, a, a2), 0);
     assert_memory_not_equal(a2, b2, W * H * 3);
     assert_memory_equal(a1, a2, W * H * 3);
+    assert_memory_equal(b1, b2, W * H * 3);
     vrml_world_close(a);
     vrml_world_close(b);
     vrml_view_free(va);
     vrml_view_free(vb);
-    (void)b1;
     free(a1);
     free(b1);
     free(a2);
     free(b2);
+}
+
+static int calls;
+
+static void stop_after_two(void *user, const char *line)
+{
+    (void)line;
+    if (++calls == 2)
+        vrml_world_on_event(user, NULL, NULL);
+}
+
+/* The callback may stop its calls; Scripts' shutdown() events come at
+ * close, as trace prints them; what Scripts print is a warning. */
+static void test_callback_and_scripts(void **state)
+{
+    (void)state;
+    vrml_world *w = vrml_world_open(world_path("animated_lights.wrl"), NULL);
+    calls = 0;
+    vrml_world_on_event(w, stop_after_two, w);
+    assert_int_equal(vrml_world_advance(w, 0), 0);
+    assert_int_equal(vrml_world_advance(w, 0.1), 0);
+    assert_int_equal(calls, 2);
+    vrml_world_close(w);
+    const char *path = temp_world("#VRML V2.0 utf8\n"
+                                  "DEF T Transform {}\n"
+                                  "DEF S Script { eventOut SFVec3f p url \"javascript:\n"
+                                  "  function initialize() { print('hello'); }\n"
+                                  "  function shutdown() { p = new SFVec3f(2, 0, 0); }\" }\n"
+                                  "ROUTE S.p TO T.set_translation\n");
+    char *want = trace_output(path, 0.5, 0.1);
+    w = vrml_world_open(path, NULL);
+    assert_non_null(w);
+    Lines got = { 0 };
+    vrml_world_on_event(w, collect, &got);
+    for (int k = 0; k <= 5; k++)
+        assert_int_equal(vrml_world_advance(w, k * 0.1), 0);
+    char *said = vrml_world_warnings(w);
+    assert_non_null(said);
+    assert_non_null(strstr(said, "hello"));
+    vrml_free(said);
+    vrml_world_close(w);
+    assert_non_null(want);
+    assert_non_null(strstr(want, "S.p T.set_translation 2 0 0"));
+    assert_string_equal(got.text, want);
+    free(got.text);
+    free(want);
+    unlink(path);
+}
+
+/* Frames equal to snap's at a size that is not 4:3, in a world whose
+ * VisibilitySensor (off to one side) sees through the viewer's size. */
+static void test_frames_at_other_sizes(void **state)
+{
+    (void)state;
+    const char *path = temp_world("#VRML V2.0 utf8\n"
+                                  "DEF V VisibilitySensor { center 12 0 0 size 1 1 1 }\n"
+                                  "Shape { appearance Appearance { material DEF M Material { diffuseColor 1 0 0 } }\n"
+                                  "  geometry Box {} }\n"
+                                  "DEF S Script { eventIn SFBool seen eventOut SFColor colour url \"javascript:\n"
+                                  "  function seen(v) { colour = v ? new SFColor(0, 1, 0) : new SFColor(1, 0, 0); }\" }\n"
+                                  "ROUTE V.isActive TO S.seen\nROUTE S.colour TO M.set_diffuseColor\n");
+    static const int sizes[][2] = { { 200, 50 }, { 50, 200 } };
+    for (int k = 0; k < 2; k++) {
+        int W = sizes[k][0], H = sizes[k][1];
+        char want[65], got[65];
+        snap_digest(path, 1, W, H, want);
+        vrml_world *w = vrml_world_open(path, NULL);
+        vrml_view *v = vrml_view_new(W, H, NULL);
+        assert_int_equal(vrml_world_set_size(w, W, H), 0);
+        assert_int_equal(vrml_world_advance(w, 0), 0);
+        assert_int_equal(vrml_world_advance(w, 1), 0);
+        unsigned char *rgb = malloc((size_t)W * H * 3);
+        assert_int_equal(vrml_view_render(v, w, rgb), 0);
+        sha256_hex(rgb, (size_t)W * H * 3, got);
+        assert_string_equal(got, want);
+        free(rgb);
+        vrml_view_free(v);
+        vrml_world_close(w);
+    }
+    assert_int_equal(vrml_world_set_size(NULL, 1, 1), -1);
+    unlink(path);
 }
 
 static long resident_kb(void)
@@ -322,6 +411,8 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_send_and_get),
         cmocka_unit_test(test_frames_equal_snap),
         cmocka_unit_test(test_two_worlds_two_views),
+        cmocka_unit_test(test_callback_and_scripts),
+        cmocka_unit_test(test_frames_at_other_sizes),
         cmocka_unit_test(test_open_close_many),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -7,8 +7,9 @@
  *
  * Errors: functions that can fail return NULL or -1, and those with a
  * `char **error` set it (when error is not NULL) to a malloc'd message in
- * the diagnostics format, "FILE:LINE:COL: error: MESSAGE" (a line each),
- * which the caller frees with vrml_free (or free). Nothing crashes on bad
+ * the diagnostics format, "FILE:LINE:COL: error: MESSAGE" (a line each;
+ * "FILE: error: MESSAGE" where no place in a file is meant), which the
+ * caller frees with vrml_free (or free). Nothing crashes on bad
  * input: a bad file, node, field or value is an error.
  *
  * Threads: there is no global state; two worlds and two views in one
@@ -59,12 +60,20 @@ typedef struct vrml_view vrml_view;
 VRML_API vrml_world *vrml_world_open(const char *file_or_url, char **error);
 VRML_API void vrml_world_close(vrml_world *world);
 
-/* Runs one tick of the event model at time t (seconds; greater than the
- * last tick's), exactly as a tick of `vrml trace`: the events queued by
+/* Runs one tick of the event model at time t (seconds, >= 0 for the
+ * first; greater than the last tick's), exactly as a tick of `vrml
+ * trace`: the events queued by
  * vrml_world_send first, then the time-dependent nodes and sensors, each
  * cascade to its end. 0 on success, -1 when t is not after the last tick
  * (nothing runs). */
 VRML_API int vrml_world_advance(vrml_world *world, double t);
+/* The viewer's size in pixels, as `vrml trace --size` and `vrml snap
+ * --size` give it (default 640x480): the pointer sensors and
+ * VisibilitySensor see through it. Set it to the view's size before the
+ * first tick for frames and events equal to snap's at that size. 0, or
+ * -1 for a size outside 1 to 8192. */
+VRML_API int vrml_world_set_size(vrml_world *world, int width, int height);
+
 /* The time of the last tick; -1 before the first. */
 VRML_API double vrml_world_time(const vrml_world *world);
 
@@ -84,13 +93,15 @@ VRML_API char *vrml_world_get(vrml_world *world, const char *node_field);
 
 /* fn is called for every routed event of every tick with the line
  * `vrml trace` prints for it (no newline), at the end of the tick that
- * delivered it, in order. NULL stops the calls. fn must not call
- * vrml_world_advance or vrml_world_close. */
+ * delivered it, in order, and for those of Scripts' shutdown() in
+ * vrml_world_close. NULL stops the calls (from inside fn too). fn must
+ * not call vrml_world_advance or vrml_world_close. */
 VRML_API void vrml_world_on_event(vrml_world *world, void (*fn)(void *user, const char *line), void *user);
 
 /* The warnings given since the last call (the first call: since the
- * world was opened), in the diagnostics format, a line each; malloc'd
- * (caller frees); NULL when there are none. */
+ * world was opened), in the diagnostics format, a line each, then what
+ * the world's Scripts printed (print(), their errors); malloc'd (caller
+ * frees); NULL when there are none. */
 VRML_API char *vrml_world_warnings(vrml_world *world);
 
 /* ---- Views ---- */
@@ -100,8 +111,9 @@ VRML_API char *vrml_world_warnings(vrml_world *world);
 VRML_API vrml_view *vrml_view_new(int width, int height, char **error);
 /* Renders the world as it stands (its bound Viewpoint, as the last tick
  * left it) into rgb: width*height*3 bytes, rows top to bottom; the same
- * bytes `vrml snap` writes for the same world and ticks at this size. 0
- * on success, -1 on failure (warnings of the frame go to the world's). */
+ * bytes `vrml snap` writes for the same world and ticks at this size
+ * (with vrml_world_set_size to it). 0 on success, -1 on failure or before
+ * the world's first tick (warnings of the frame go to the world's). */
 VRML_API int vrml_view_render(vrml_view *view, vrml_world *world, unsigned char *rgb);
 VRML_API void vrml_view_free(vrml_view *view);
 

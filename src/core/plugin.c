@@ -1,5 +1,5 @@
 /* Our libraries opened on first use. See plugin.h. */
-#define _POSIX_C_SOURCE 200809L /* readlink */
+#define _GNU_SOURCE /* readlink, dladdr */
 #include "plugin.h"
 
 #include <dlfcn.h>
@@ -29,7 +29,24 @@ void *plugin_open(const char *name, char *why, size_t whyn)
         snprintf(path, sizeof path, "%s/../lib/%s", program, name);
         if ((handle = dlopen(path, OPEN_FLAGS)))
             return handle;
+        snprintf(path, sizeof path, "%s/../lib/vrml/%s", program, name);
+        if ((handle = dlopen(path, OPEN_FLAGS)))
+            return handle;
     }
+    /* beside the library this code is in (libvrml.so: its vrml/ folder) */
+    Dl_info info;
+    if (dladdr((void *)plugin_open, &info) && info.dli_fname && strrchr(info.dli_fname, '/')) {
+        snprintf(program, sizeof program, "%s", info.dli_fname);
+        *strrchr(program, '/') = '\0';
+        snprintf(path, sizeof path, "%s/vrml/%s", program, name);
+        if ((handle = dlopen(path, OPEN_FLAGS)))
+            return handle;
+    }
+#ifdef VRML_INSTALL_PLUGIN_DIR
+    snprintf(path, sizeof path, "%s/%s", VRML_INSTALL_PLUGIN_DIR, name);
+    if ((handle = dlopen(path, OPEN_FLAGS)))
+        return handle;
+#endif
 #ifdef VRML_PLUGIN_DIR
     snprintf(path, sizeof path, "%s/%s", VRML_PLUGIN_DIR, name);
     handle = dlopen(path, OPEN_FLAGS);

@@ -1,10 +1,13 @@
 /* Shared libraries of ours that a program opens only when a world needs
  * them (the image reader, image_library.h; the network fetcher,
  * url_loader.h), so that a run without textures or URLs never loads
- * OpenImageIO or libcurl. Looked for by the name (the program's run
- * path: the build folder), then beside the program, in lib/ beside the
- * program's folder, and in the folder it was built in (VRML_PLUGIN_DIR;
- * the sanitizers' dlopen does not search the run path). */
+ * OpenImageIO or libcurl. Looked for by the name (the run path of the
+ * program or of libvrml.so: the build folder, or where they are
+ * installed), then beside the program, in lib/ and lib/vrml/ beside the
+ * program's folder, in vrml/ beside the library this code is in, in the
+ * installed plugin folder (VRML_INSTALL_PLUGIN_DIR), and in a sanitizer
+ * build the folder it was built in (VRML_PLUGIN_DIR: the sanitizers'
+ * dlopen does not search the run path). */
 #ifndef VRML_PLUGIN_H
 #define VRML_PLUGIN_H
 

@@ -28,6 +28,10 @@ struct vrml_world {
     FILE *trace;             /* the trace, into trace_text */
     char *trace_text;
     size_t trace_size;
+    FILE *messages;          /* what Scripts print, into messages_text */
+    char *messages_text;
+    size_t messages_size;
+    int width, height;       /* the viewer's (vrml_world_set_size) */
     void (*on_event)(void *user, const char *line);
     void *user;
     DiagList warnings;

@@ -4,7 +4,6 @@
 #include "vrml_internal.h"
 
 #include "../core/alloc.h"
-#include "../nodes/interaction.h"
 #include "../render/context.h"
 #include "../render/headless.h"
 #include "../render/snapshot.h"
@@ -63,12 +62,11 @@ vrml_view *vrml_view_new(int width, int height, char **error)
 
 int vrml_view_render(vrml_view *v, vrml_world *w, unsigned char *rgb)
 {
-    if (!v || !w || !rgb || !offscreen_make_current(v->ctx))
+    /* a world not yet run has bound nothing: no frame snap would give */
+    if (!v || !w || !rgb || w->last < 0 || !offscreen_make_current(v->ctx))
         return -1;
-    /* as snap: the world's loader finds its textures, its viewer has the
-     * view's size */
+    /* as snap: the world's loader finds its textures */
     v->h.images.loader = &w->loader.loader;
-    interaction_resize(w->w, v->width, v->height);
     bool ok = snapshot_take(&v->h, v->ctx, NULL, 0, w->last, w->w, w->scene, v->width, v->height, 1, rgb,
                             &w->warnings);
     return ok ? 0 : -1;

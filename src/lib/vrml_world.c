@@ -60,6 +60,9 @@ static void world_free_parts(vrml_world *w)
     if (w->trace)
         fclose(w->trace);
     free(w->trace_text);
+    if (w->messages)
+        fclose(w->messages);
+    free(w->messages_text);
     if (w->have_loader)
         url_loader_free(&w->loader);
     registry_free(&w->reg);
@@ -82,6 +85,8 @@ vrml_world *vrml_world_open(const char *file_or_url, char **error)
     registry_init(&w->reg);
     diag_init(&w->warnings);
     w->last = -1;
+    w->width = VRML_VIEW_DEFAULT_WIDTH;
+    w->height = VRML_VIEW_DEFAULT_HEIGHT;
     DiagList d;
     diag_init(&d);
     UrlOptions net;
@@ -110,8 +115,11 @@ vrml_world *vrml_world_open(const char *file_or_url, char **error)
     ScriptOptions script;
     script_options_default(&script);
     script.loader = &w->loader.loader;
+    /* what Scripts say (print, their errors) is the world's to give */
+    w->messages = open_memstream(&w->messages_text, &w->messages_size);
+    script.messages = w->messages;
     w->trace = open_memstream(&w->trace_text, &w->trace_size);
-    if (!w->w || !w->trace || !scripting_configure(w->w, &script) ||
+    if (!w->w || !w->trace || !w->messages || !scripting_configure(w->w, &script) ||
         !interaction_attach(w->w, VRML_VIEW_DEFAULT_WIDTH, VRML_VIEW_DEFAULT_HEIGHT)) {
         set_error(error, "%s: error: out of memory", file_or_url);
         world_free_parts(w);
@@ -128,12 +136,16 @@ vrml_world *vrml_world_open(const char *file_or_url, char **error)
     return w;
 }
 
+static void deliver(vrml_world *w);
+
 void vrml_world_close(vrml_world *w)
 {
     if (!w)
         return;
-    if (w->last >= 0)
+    if (w->last >= 0) {
         world_end(w->w); /* Scripts' shutdown(), at the last tick's time */
+        deliver(w);      /* its events, as trace prints them */
+    }
     world_free_parts(w);
     free(w);
 }
@@ -143,16 +155,15 @@ static void deliver(vrml_world *w)
 {
     if (fflush(w->trace) != 0 || !w->trace_size)
         return;
-    if (w->on_event) {
-        char *line = w->trace_text;
-        char *end = w->trace_text + w->trace_size;
-        while (line < end) {
-            char *nl = memchr(line, '\n', (size_t)(end - line));
-            if (nl)
-                *nl = '\0';
-            w->on_event(w->user, line);
-            line = nl ? nl + 1 : end;
-        }
+    char *line = w->trace_text;
+    char *end = w->trace_text + w->trace_size;
+    /* the callback may stop the calls (vrml_world_on_event NULL) */
+    while (line < end && w->on_event) {
+        char *nl = memchr(line, '\n', (size_t)(end - line));
+        if (nl)
+            *nl = '\0';
+        w->on_event(w->user, line);
+        line = nl ? nl + 1 : end;
     }
     rewind(w->trace); /* the stream's next lines overwrite these */
     fflush(w->trace);
@@ -238,10 +249,40 @@ void vrml_world_on_event(vrml_world *w, void (*fn)(void *user, const char *line)
 
 char *vrml_world_warnings(vrml_world *w)
 {
-    if (!w || w->warnings.count == 0)
+    if (!w)
+        return NULL;
+    fflush(w->messages);
+    size_t said = w->messages_size;
+    if (w->warnings.count == 0 && said == 0)
         return NULL;
     char *text = diags_text(&w->warnings, DIAG_WARNING);
     diag_free(&w->warnings);
     diag_init(&w->warnings);
+    if (said) { /* then the Scripts' lines */
+        size_t have = text ? strlen(text) : 0;
+        char *all = realloc(text, have + said + 2);
+        if (!all)
+            return text;
+        text = all;
+        if (have)
+            text[have++] = '\n';
+        memcpy(text + have, w->messages_text, said);
+        have += said;
+        if (text[have - 1] == '\n')
+            have--;
+        text[have] = '\0';
+        rewind(w->messages);
+        fflush(w->messages);
+    }
     return text;
+}
+
+int vrml_world_set_size(vrml_world *w, int width, int height)
+{
+    if (!w || width < 1 || height < 1 || width > 8192 || height > 8192)
+        return -1;
+    interaction_resize(w->w, width, height);
+    w->width = width;
+    w->height = height;
+    return 0;
 }
