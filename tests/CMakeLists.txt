@@ -137,8 +137,12 @@ add_test(NAME corpus_inlines COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus_inlines.
 # Corpus worlds with Text, Sound, AudioClip or MovieTexture snapped with
 # their soundtrack (issue 12)
 add_test(NAME corpus_media COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus_media.sh $<TARGET_FILE:vrml> ${CORPUS})
-set_tests_properties(corpus_media PROPERTIES
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/render/lsan.supp")
+# In the sanitizer build this one looks for crashes and memory errors, not
+# leaks: LeakSanitizer's tracer itself crashes at the exit of some worlds
+# there (it reads a bogus dynamic-TLS range of a library OpenImageIO
+# dlopens; glibc 2.36). The media code's leaks are checked by
+# movie_texture, soundtrack and test_text under LeakSanitizer.
+set_tests_properties(corpus_media PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 
 # The player (vrml-play) in a window under Xvfb: its --timeline snapshots
 # against snap's, byte for byte; a session driven by xdotool, recorded and
