@@ -149,7 +149,7 @@ static int bench_sound(double span, int runs)
             world_tick(w);
             Frame f;
             frame_collect(s, NULL, &f);
-            uint64_t end = (uint64_t)ceil(t * SOUND_MIX_RATE - 1e-6);
+            uint64_t end = sound_mix_sample_at(0, t);
             if (end > total)
                 end = total;
             if (end > done) {

@@ -7,7 +7,6 @@
 #include <AL/al.h>
 #include <AL/alc.h>
 
-#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -80,8 +79,7 @@ void play_sound_frame(PlaySound *ps, const Frame *f, double t, DiagList *warning
     }
     if (!ps->open)
         return;
-    double k = ceil((t - ps->origin) * SOUND_MIX_RATE - 1e-6);
-    uint64_t end = k > 0 ? (uint64_t)k : 0;
+    uint64_t end = sound_mix_sample_at(ps->origin, t);
     if (end <= ps->written)
         return;
     if (end - ps->written > MAX_WINDOW)
@@ -103,7 +101,7 @@ void play_sound_frame(PlaySound *ps, const Frame *f, double t, DiagList *warning
     memset(ps->mix, 0, 2 * n * sizeof *ps->mix);
     sound_mix(f, ps->origin, ps->written, end, ps->mix);
     for (size_t j = 0; j < 2 * n; j++)
-        ps->pcm[j] = (int16_t)lrint(fmin(fmax(ps->mix[j], -1.0), 1.0) * 32767.0);
+        ps->pcm[j] = sound_mix_pcm16(ps->mix[j]);
     ps->written = end;
     ALuint b = ps->free_buffers[--ps->nfree];
     alBufferData(b, AL_FORMAT_STEREO16, ps->pcm, (ALsizei)(2 * n * sizeof *ps->pcm), SOUND_MIX_RATE);

@@ -4,7 +4,6 @@
 #include "../core/alloc.h"
 #include "../nodes/sound_mix.h"
 
-#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -52,16 +51,9 @@ bool soundtrack_open(Soundtrack *st, const char *path, double origin)
     return true;
 }
 
-/* The first sample at or after time t. */
-static uint64_t sample_at(const Soundtrack *st, double t)
-{
-    double k = ceil((t - st->origin) * SOUND_MIX_RATE - 1e-6);
-    return k > 0 ? (uint64_t)k : 0;
-}
-
 void soundtrack_add(Soundtrack *st, const Frame *f, double t)
 {
-    uint64_t end = sample_at(st, t);
+    uint64_t end = sound_mix_sample_at(st->origin, t);
     if (end > SOUNDTRACK_MAX_SAMPLES)
         end = SOUNDTRACK_MAX_SAMPLES;
     if (st->failed || end <= st->written)
@@ -76,9 +68,7 @@ void soundtrack_add(Soundtrack *st, const Frame *f, double t)
     unsigned char buf[4096];
     size_t used = 0;
     for (size_t k = 0; k < 2 * n; k++) {
-        double x = fmin(fmax(st->mix[k], -1.0), 1.0);
-        long v = lrint(x * 32767.0);
-        put16(buf + used, (unsigned)(v & 0xffff));
+        put16(buf + used, (uint16_t)sound_mix_pcm16(st->mix[k]));
         used += 2;
         if (used == sizeof buf || k + 1 == 2 * n) {
             if (fwrite(buf, 1, used, st->out) != used)

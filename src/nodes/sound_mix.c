@@ -70,6 +70,14 @@ void sound_gains(const Node *sound, const Mat4 *model, const Frame *f, double *l
     *right = gain * sin(angle);
 }
 
+uint64_t sound_mix_sample_at(double origin, double t)
+{
+    double k = ceil((t - origin) * SOUND_MIX_RATE - 1e-6);
+    return k > 0 ? (uint64_t)k : 0;
+}
+
+int16_t sound_mix_pcm16(double x) { return (int16_t)lrint(fmin(fmax(x, -1.0), 1.0) * 32767.0); }
+
 /* Sample frame i of channel ch (0 past the end). */
 static double sample(const SoundClip *c, size_t i, int ch)
 {

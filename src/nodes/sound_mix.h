@@ -36,6 +36,13 @@ void sound_gains(const Node *sound, const Mat4 *model, const Frame *f, double *l
  * direction at angle acos(cos_angle) from the axis. */
 double sound_ellipsoid_reach(double front, double back, double cos_angle);
 
+/* The first output sample at or after time t (sample 0 at origin), and
+ * a mixed sample as 16-bit PCM (clipped to [-1, 1], rounded to the
+ * nearest of 32767 steps): one rule for the soundtrack file and the
+ * player. */
+uint64_t sound_mix_sample_at(double origin, double t);
+int16_t sound_mix_pcm16(double x);
+
 /* Adds what f's Sounds play at output samples k0 .. k1-1 (sample k at
  * time origin + k / SOUND_MIX_RATE) to out: 2 doubles a sample, left
  * then right, out[0] for sample k0. */
